@@ -1,0 +1,32 @@
+// rigidbatch_bench: every operation x ISA x type x size beside the scalar reference, the Eigen
+// loop and a STREAM-like triad; Google Benchmark flags apply (--benchmark_filter,
+// --benchmark_out=run.json --benchmark_out_format=json, ...). Kernels run single-threaded unless
+// --threads=N is given.
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <string>
+
+#include "rigidbatch/dispatch.hpp"
+#include "support/registry.hpp"
+#include "support/summary_reporter.hpp"
+
+namespace rigidbatch::bench {
+void register_stream_rows();
+}
+
+int main(int argc, char** argv) {
+  int threads = 1;
+  for (int i = 1; i < argc; ++i)
+    if (std::strncmp(argv[i], "--threads=", 10) == 0) threads = std::stoi(argv[i] + 10);
+  rigidbatch::set_num_threads(threads);
+
+  rigidbatch::bench::register_stream_rows();
+  for (const auto& family : rigidbatch::bench::families()) family.second();
+
+  benchmark::Initialize(&argc, argv);
+  rigidbatch::bench::summary_reporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,169 @@
+// SO(3) rows: so3_exp, so3_log, so3_compose, so3_inverse, so3_apply (per point and one rotation).
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "rigidbatch/reference/so3.hpp"
+#include "rigidbatch/so3.hpp"
+#include "support/harness.hpp"
+#include "support/inputs.hpp"
+#include "support/registry.hpp"
+
+namespace rigidbatch::bench {
+namespace {
+
+template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
+template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
+
+// An Eigen loop over AoS arrays, as a user holding std::vector<Eigen::...> would write it.
+template <class T, std::size_t KO, class In, class Out, class Step, class Export>
+peer_loop<T, KO> eigen_loop(std::vector<In> in, Step step, Export to_soa) {
+  auto data = std::make_shared<std::pair<std::vector<In>, std::vector<Out>>>(std::move(in), std::vector<Out>());
+  data->second.resize(data->first.size());
+  return {[data, step] {
+            const In* x = data->first.data();
+            Out* y = data->second.data();
+            for (std::size_t i = 0, n = data->first.size(); i < n; ++i) y[i] = step(x[i]);
+          },
+          [data, to_soa](soa_batch<T, KO>& out) {
+            for (std::size_t i = 0; i < data->second.size(); ++i) to_soa(out, i, data->second[i]);
+          }};
+}
+
+template <class T, std::size_t K>
+std::vector<V3<T>> aos_vec3(const soa_batch<T, K>& b, std::size_t first = 0) {
+  std::vector<V3<T>> v(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) v[i] = vec3_at(b, i, first);
+  return v;
+}
+template <class T, std::size_t K>
+std::vector<M3<T>> aos_mat3(const soa_batch<T, K>& b, std::size_t first = 0) {
+  std::vector<M3<T>> v(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) v[i] = mat3_at(b, i, first);
+  return v;
+}
+
+template <class T>
+void register_so3() {
+  soa_op<T, 3, 9> exp;
+  exp.name = "so3_exp";
+  exp.make_input = [](std::size_t n, std::uint64_t s) { return random_rotation_vectors<T>(n, s); };
+  exp.rigidbatch = [](const auto& in, auto& out) { so3_exp(in, out); };
+  exp.reference = [](const auto& in, auto& out) {
+    for (std::size_t i = 0; i < in.size(); ++i) put_mat3(out, i, reference::so3_exp<T>(vec3_at(in, i)));
+  };
+  exp.eigen = [](const auto& in) {
+    return eigen_loop<T, 9, V3<T>, M3<T>>(
+        aos_vec3(in),
+        [](const V3<T>& phi) {
+          const T t = phi.norm();
+          return Eigen::AngleAxis<T>(t, phi / t).toRotationMatrix().eval();
+        },
+        [](auto& out, std::size_t i, const M3<T>& R) { put_mat3(out, i, R); });
+  };
+  register_op(exp);
+
+  soa_op<T, 9, 3> log;
+  log.name = "so3_log";
+  log.make_input = [](std::size_t n, std::uint64_t s) { return random_rotations<T>(n, s); };
+  log.rigidbatch = [](const auto& in, auto& out) { so3_log(in, out); };
+  log.reference = [](const auto& in, auto& out) {
+    for (std::size_t i = 0; i < in.size(); ++i) put_vec3(out, i, reference::so3_log<T>(mat3_at(in, i)));
+  };
+  log.eigen = [](const auto& in) {
+    return eigen_loop<T, 3, M3<T>, V3<T>>(
+        aos_mat3(in),
+        [](const M3<T>& R) {
+          const Eigen::AngleAxis<T> aa(R);
+          return (aa.angle() * aa.axis()).eval();
+        },
+        [](auto& out, std::size_t i, const V3<T>& v) { put_vec3(out, i, v); });
+  };
+  register_op(log);
+
+  soa_op<T, 18, 9> compose;
+  compose.name = "so3_compose";
+  compose.make_input = [](std::size_t n, std::uint64_t s) {
+    return join(random_rotations<T>(n, s), random_rotations<T>(n, s + 1));
+  };
+  compose.rigidbatch = [](const auto& in, auto& out) { so3_compose(planes<9>(in, 0), planes<9>(in, 9), out); };
+  compose.reference = [](const auto& in, auto& out) {
+    for (std::size_t i = 0; i < in.size(); ++i)
+      put_mat3(out, i, reference::so3_compose<T>(mat3_at(in, i), mat3_at(in, i, 9)));
+  };
+  compose.eigen = [](const auto& in) {
+    std::vector<std::pair<M3<T>, M3<T>>> ab(in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) ab[i] = {mat3_at(in, i), mat3_at(in, i, 9)};
+    return eigen_loop<T, 9, std::pair<M3<T>, M3<T>>, M3<T>>(
+        std::move(ab), [](const std::pair<M3<T>, M3<T>>& x) { return (x.first * x.second).eval(); },
+        [](auto& out, std::size_t i, const M3<T>& R) { put_mat3(out, i, R); });
+  };
+  register_op(compose);
+
+  soa_op<T, 9, 9> inverse;
+  inverse.name = "so3_inverse";
+  inverse.make_input = [](std::size_t n, std::uint64_t s) { return random_rotations<T>(n, s); };
+  inverse.rigidbatch = [](const auto& in, auto& out) { so3_inverse(in, out); };
+  inverse.reference = [](const auto& in, auto& out) {
+    for (std::size_t i = 0; i < in.size(); ++i) put_mat3(out, i, reference::so3_inverse<T>(mat3_at(in, i)));
+  };
+  inverse.eigen = [](const auto& in) {
+    return eigen_loop<T, 9, M3<T>, M3<T>>(
+        aos_mat3(in), [](const M3<T>& R) { return R.transpose().eval(); },
+        [](auto& out, std::size_t i, const M3<T>& R) { put_mat3(out, i, R); });
+  };
+  register_op(inverse);
+
+  soa_op<T, 12, 3> apply;
+  apply.name = "so3_apply";
+  apply.make_input = [](std::size_t n, std::uint64_t s) {
+    return join(random_rotations<T>(n, s), random_points<T>(n, s + 1));
+  };
+  apply.rigidbatch = [](const auto& in, auto& out) { so3_apply(planes<9>(in, 0), planes<3>(in, 9), out); };
+  apply.reference = [](const auto& in, auto& out) {
+    for (std::size_t i = 0; i < in.size(); ++i)
+      put_vec3(out, i, reference::so3_apply<T>(mat3_at(in, i), vec3_at(in, i, 9)));
+  };
+  apply.eigen = [](const auto& in) {
+    std::vector<std::pair<M3<T>, V3<T>>> rp(in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) rp[i] = {mat3_at(in, i), vec3_at(in, i, 9)};
+    return eigen_loop<T, 3, std::pair<M3<T>, V3<T>>, V3<T>>(
+        std::move(rp), [](const std::pair<M3<T>, V3<T>>& x) { return (x.first * x.second).eval(); },
+        [](auto& out, std::size_t i, const V3<T>& v) { put_vec3(out, i, v); });
+  };
+  register_op(apply);
+
+  // One rotation for a whole cloud: the Eigen way is a 3x3 times 3xN product.
+  static const M3<T> R0 = reference::so3_exp<T>(V3<T>(T(0.3), T(-1.2), T(0.7)));
+  soa_op<T, 3, 3> apply_one;
+  apply_one.name = "so3_apply_one";
+  apply_one.make_input = [](std::size_t n, std::uint64_t s) { return random_points<T>(n, s); };
+  apply_one.rigidbatch = [](const auto& in, auto& out) {
+    T R[9];
+    for (int k = 0; k < 9; ++k) R[k] = R0(k / 3, k % 3);
+    so3_apply(R, in, out);
+  };
+  apply_one.reference = [](const auto& in, auto& out) {
+    for (std::size_t i = 0; i < in.size(); ++i) put_vec3(out, i, reference::so3_apply<T>(R0, vec3_at(in, i)));
+  };
+  apply_one.eigen = [](const auto& in) {
+    using Cloud = Eigen::Matrix<T, 3, Eigen::Dynamic>;
+    auto data = std::make_shared<std::pair<Cloud, Cloud>>(Cloud(3, in.size()), Cloud(3, in.size()));
+    for (std::size_t i = 0; i < in.size(); ++i) data->first.col(i) = vec3_at(in, i);
+    return peer_loop<T, 3>{[data] { data->second.noalias() = R0 * data->first; },
+                           [data](soa_batch<T, 3>& out) {
+                             for (Eigen::Index i = 0; i < data->second.cols(); ++i)
+                               put_vec3(out, i, V3<T>(data->second.col(i)));
+                           }};
+  };
+  register_op(apply_one);
+}
+
+}  // namespace
+
+RIGIDBATCH_BENCHMARKS(so3) {
+  register_so3<float>();
+  register_so3<double>();
+}
+
+}  // namespace rigidbatch::bench

@@ -1,0 +1,71 @@
+#pragma once
+// Registers one operation's benchmark rows, all named <op>/<impl>/<arch>/<type>/<N>:
+//   <op>/reference/-/<type>/<N>     the scalar reference over the batch
+//   <op>/eigen/-/<type>/<N>         the plain Eigen loop a user would write (when given)
+//   <op>/rigidbatch/<isa>/<type>/<N> the batch kernel on each ISA this CPU has
+// at N = 1 Ki, 16 Ki and 4 Mi elements, on random inputs. Every row checks its result against
+// the reference's before it times anything, and reports items/s and bytes/s.
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rigidbatch/soa.hpp"
+
+namespace rigidbatch::bench {
+
+template <class T> const char* type_name();
+template <> inline const char* type_name<float>() { return "f32"; }
+template <> inline const char* type_name<double>() { return "f64"; }
+
+inline const std::vector<std::size_t>& batch_sizes() {
+  static const std::vector<std::size_t> sizes = {1024, 16384, 4194304};
+  return sizes;
+}
+
+// A peer's loop (Eigen, ...) over data of its own layout, prepared outside the timing.
+template <class T, std::size_t KO>
+struct peer_loop {
+  std::function<void()> run;                       // one pass over the batch
+  std::function<void(soa_batch<T, KO>&)> result;   // its last output, as SoA, for the check
+};
+
+template <class T, std::size_t KI, std::size_t KO>
+struct soa_op {
+  using input = soa_batch<T, KI>;
+  using output = soa_batch<T, KO>;
+  std::string name;
+  std::function<input(std::size_t n, std::uint64_t seed)> make_input;
+  std::function<void(const input&, output&)> rigidbatch;
+  std::function<void(const input&, output&)> reference;
+  std::function<peer_loop<T, KO>(const input&)> eigen;  // may be empty
+  // Memory traffic per element; defaults to (KI + KO) * sizeof(T).
+  double bytes_per_element = 0;
+  // Max |got - want| / max(1, |want|) the result check accepts. The test suite holds the real
+  // accuracy bounds; this only catches a broken or mis-dispatched kernel.
+  double tolerance = sizeof(T) == 4 ? 1e-4 : 1e-10;
+};
+
+// One fixture (inputs, reference output) alive at a time, shared by the rows of one op/type/N.
+struct fixture_slot {
+  std::string key;
+  std::shared_ptr<void> data;
+};
+fixture_slot& current_fixture();
+
+// Max |a - b| / max(1, |b|) over all entries; NaN counts as infinite.
+template <class T, std::size_t K>
+double max_relative_difference(const soa_batch<T, K>& a, const soa_batch<T, K>& b);
+
+bool set_isa_or_skip(benchmark::State& state, const std::string& isa);
+
+template <class T, std::size_t KI, std::size_t KO>
+void register_op(const soa_op<T, KI, KO>& op);
+
+}  // namespace rigidbatch::bench
+
+#include "support/harness_impl.hpp"

@@ -1,0 +1,108 @@
+#pragma once
+// Template definitions for harness.hpp.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "rigidbatch/dispatch.hpp"
+
+namespace rigidbatch::bench {
+
+template <class T, std::size_t K>
+double max_relative_difference(const soa_batch<T, K>& a, const soa_batch<T, K>& b) {
+  double worst = 0;
+  for (std::size_t k = 0; k < K; ++k)
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const double want = b(i, k);
+      const double d = std::fabs(double(a(i, k)) - want) / std::max(1.0, std::fabs(want));
+      if (!(d <= worst)) worst = std::isnan(d) ? std::numeric_limits<double>::infinity() : d;
+    }
+  return worst;
+}
+
+namespace detail {
+
+template <class T, std::size_t KI, std::size_t KO>
+struct op_fixture {
+  soa_batch<T, KI> in;
+  soa_batch<T, KO> want;
+  soa_batch<T, KO> out;
+  std::unique_ptr<peer_loop<T, KO>> eigen;
+};
+
+template <class T, std::size_t KI, std::size_t KO>
+op_fixture<T, KI, KO>& fixture_for(const soa_op<T, KI, KO>& op, std::size_t n) {
+  const std::string key = op.name + "/" + type_name<T>() + "/" + std::to_string(n);
+  fixture_slot& slot = current_fixture();
+  if (slot.key != key) {
+    slot.data.reset();  // free the previous fixture before building this one
+    auto f = std::make_shared<op_fixture<T, KI, KO>>();
+    f->in = op.make_input(n, 12345);
+    f->want = soa_batch<T, KO>(n);
+    f->out = soa_batch<T, KO>(n);
+    op.reference(f->in, f->want);
+    slot.data = f;
+    slot.key = key;
+  }
+  return *static_cast<op_fixture<T, KI, KO>*>(slot.data.get());
+}
+
+inline void set_counters(benchmark::State& state, std::size_t n, double bytes_per_element) {
+  const auto items = static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n);
+  state.SetItemsProcessed(items);
+  state.SetBytesProcessed(static_cast<std::int64_t>(static_cast<double>(items) * bytes_per_element));
+}
+
+inline bool check_or_skip(benchmark::State& state, double diff, double tolerance) {
+  if (diff <= tolerance) return true;
+  state.SkipWithError(("result differs from the reference by " + std::to_string(diff)).c_str());
+  return false;
+}
+
+}  // namespace detail
+
+template <class T, std::size_t KI, std::size_t KO>
+void register_op(const soa_op<T, KI, KO>& op) {
+  const double bytes = op.bytes_per_element > 0 ? op.bytes_per_element : double((KI + KO) * sizeof(T));
+  for (std::size_t n : batch_sizes()) {
+    const std::string tail = std::string("/") + type_name<T>() + "/" + std::to_string(n);
+    benchmark::RegisterBenchmark((op.name + "/reference/-" + tail).c_str(), [op, n, bytes](benchmark::State& state) {
+      auto& f = detail::fixture_for(op, n);
+      for (auto _ : state) {
+        op.reference(f.in, f.out);
+        benchmark::ClobberMemory();
+      }
+      detail::set_counters(state, n, bytes);
+    })->Unit(benchmark::kNanosecond);
+    if (op.eigen) {
+      benchmark::RegisterBenchmark((op.name + "/eigen/-" + tail).c_str(), [op, n, bytes](benchmark::State& state) {
+        auto& f = detail::fixture_for(op, n);
+        if (!f.eigen) f.eigen = std::make_unique<peer_loop<T, KO>>(op.eigen(f.in));
+        f.eigen->run();
+        f.eigen->result(f.out);
+        if (!detail::check_or_skip(state, max_relative_difference(f.out, f.want), op.tolerance)) return;
+        for (auto _ : state) {
+          f.eigen->run();
+          benchmark::ClobberMemory();
+        }
+        detail::set_counters(state, n, bytes);
+      })->Unit(benchmark::kNanosecond);
+    }
+    for (const std::string& isa : compiled_isas()) {
+      benchmark::RegisterBenchmark((op.name + "/rigidbatch/" + isa + tail).c_str(),
+                                   [op, n, bytes, isa](benchmark::State& state) {
+        if (!set_isa_or_skip(state, isa)) return;
+        auto& f = detail::fixture_for(op, n);
+        op.rigidbatch(f.in, f.out);
+        if (!detail::check_or_skip(state, max_relative_difference(f.out, f.want), op.tolerance)) return;
+        for (auto _ : state) {
+          op.rigidbatch(f.in, f.out);
+          benchmark::ClobberMemory();
+        }
+        detail::set_counters(state, n, bytes);
+      })->Unit(benchmark::kNanosecond);
+    }
+  }
+}
+
+}  // namespace rigidbatch::bench

@@ -1,0 +1,88 @@
+#pragma once
+// Random benchmark inputs (not a short repeating pattern, so branchy peers are not flattered by a
+// branch predictor that has learned it).
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "rigidbatch/reference/so3.hpp"
+#include "rigidbatch/soa.hpp"
+
+namespace rigidbatch::bench {
+
+template <class T>
+soa_batch<T, 3> random_rotation_vectors(std::size_t n, std::uint64_t seed, double max_angle = M_PI) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> angle(0, max_angle);
+  soa_batch<T, 3> b(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double v[3] = {normal(g), normal(g), normal(g)};
+    const double s = angle(g) / std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int k = 0; k < 3; ++k) b(i, k) = static_cast<T>(v[k] * s);
+  }
+  return b;
+}
+
+template <class T>
+soa_batch<T, 9> random_rotations(std::size_t n, std::uint64_t seed) {
+  const auto phi = random_rotation_vectors<double>(n, seed);
+  soa_batch<T, 9> R(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto M = reference::so3_exp<double>({phi(i, 0), phi(i, 1), phi(i, 2)});
+    for (int k = 0; k < 9; ++k) R(i, k) = static_cast<T>(M(k / 3, k % 3));
+  }
+  return R;
+}
+
+template <class T>
+soa_batch<T, 3> random_points(std::size_t n, std::uint64_t seed, double scale = 10) {
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> u(-scale, scale);
+  soa_batch<T, 3> b(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) b(i, k) = static_cast<T>(u(g));
+  return b;
+}
+
+// Planes [first, first + K2) of a batch as a read-only view.
+template <std::size_t K2, class T, std::size_t K>
+soa_view<const T, K2> planes(const soa_batch<T, K>& b, std::size_t first) {
+  soa_view<const T, K2> v;
+  for (std::size_t k = 0; k < K2; ++k) v.plane[k] = b.plane(first + k);
+  v.size = b.size();
+  return v;
+}
+
+// Side-by-side concatenation of the planes of two batches of the same size.
+template <class T, std::size_t K1, std::size_t K2>
+soa_batch<T, K1 + K2> join(const soa_batch<T, K1>& a, const soa_batch<T, K2>& b) {
+  soa_batch<T, K1 + K2> c(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t k = 0; k < K1; ++k) c(i, k) = a(i, k);
+    for (std::size_t k = 0; k < K2; ++k) c(i, K1 + k) = b(i, k);
+  }
+  return c;
+}
+
+template <class T, std::size_t K>
+Eigen::Matrix<T, 3, 1> vec3_at(const soa_batch<T, K>& b, std::size_t i, std::size_t first = 0) {
+  return {b(i, first), b(i, first + 1), b(i, first + 2)};
+}
+template <class T, std::size_t K>
+Eigen::Matrix<T, 3, 3> mat3_at(const soa_batch<T, K>& b, std::size_t i, std::size_t first = 0) {
+  Eigen::Matrix<T, 3, 3> M;
+  for (int k = 0; k < 9; ++k) M(k / 3, k % 3) = b(i, first + k);
+  return M;
+}
+template <class T, std::size_t K>
+void put_vec3(soa_batch<T, K>& b, std::size_t i, const Eigen::Matrix<T, 3, 1>& v) {
+  for (int k = 0; k < 3; ++k) b(i, k) = v(k);
+}
+template <class T, std::size_t K>
+void put_mat3(soa_batch<T, K>& b, std::size_t i, const Eigen::Matrix<T, 3, 3>& M) {
+  for (int k = 0; k < 9; ++k) b(i, k) = M(k / 3, k % 3);
+}
+
+}  // namespace rigidbatch::bench

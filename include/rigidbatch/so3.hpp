@@ -1,0 +1,40 @@
+#pragma once
+// Batched SO(3): rotation vectors and rotation matrices.
+//
+// Rotation vectors phi = omega * theta (|omega| = 1) are vec3 batches; rotation matrices are rot3
+// batches, row-major, mapping body to spatial coordinates (q_a = R q_b).
+// All functions throw rigidbatch::error, before writing anything, when views differ in size, a
+// plane is null while the size is not 0, or outputs overlap each other or partly overlap an input.
+// An output plane may be exactly an input plane (in place): every function here supports that.
+// NaN or Inf in an element gives NaN or Inf in that element's outputs only.
+#include "rigidbatch/soa.hpp"
+
+namespace rigidbatch {
+
+// R = exp(hat(phi)) by Rodrigues' formula, for any phi (theta is not limited to [0, pi]).
+// Error: max abs 4e-7 (float) / 9e-16 (double) per entry for theta <= 10 pi.
+void so3_exp(const_vec3_view<float> phi, rot3_view<float> R);
+void so3_exp(const_vec3_view<double> phi, rot3_view<double> R);
+
+// phi = log(R) with theta = |phi| in [0, pi]. Accurate across the whole range, including theta
+// near 0 and near pi (the axis then comes from the symmetric part of R). At theta = pi exactly, phi
+// and -phi are both logarithms; either may be returned. R is assumed orthonormal up to rounding.
+void so3_log(const_rot3_view<float> R, vec3_view<float> phi);
+void so3_log(const_rot3_view<double> R, vec3_view<double> phi);
+
+// R = A B.
+void so3_compose(const_rot3_view<float> A, const_rot3_view<float> B, rot3_view<float> R);
+void so3_compose(const_rot3_view<double> A, const_rot3_view<double> B, rot3_view<double> R);
+
+// Rinv = R^T (the inverse of a rotation).
+void so3_inverse(const_rot3_view<float> R, rot3_view<float> Rinv);
+void so3_inverse(const_rot3_view<double> R, rot3_view<double> Rinv);
+
+// q = R p, one rotation per point.
+void so3_apply(const_rot3_view<float> R, const_vec3_view<float> p, vec3_view<float> q);
+void so3_apply(const_rot3_view<double> R, const_vec3_view<double> p, vec3_view<double> q);
+// q = R p, one rotation (9 scalars, row-major) for every point.
+void so3_apply(const float (&R)[9], const_vec3_view<float> p, vec3_view<float> q);
+void so3_apply(const double (&R)[9], const_vec3_view<double> p, vec3_view<double> q);
+
+}  // namespace rigidbatch

@@ -1,0 +1,128 @@
+#pragma once
+// Structure-of-arrays batches: a batch of N objects with K components is K planes of N scalars.
+//
+//   soa_view<T, K>   K pointers and a count over memory the caller owns; any alignment. T may be
+//                    const (a read-only view). Converts implicitly from a mutable view or a batch.
+//   soa_batch<T, K>  owning: one 64-byte-aligned allocation, each plane padded to start aligned.
+//
+// Component order of every kind is fixed (see README, "Conventions"):
+//   vec3  x y z            quat  w x y z (scalar first)
+//   rot3  r00 r01 r02 r10 r11 r12 r20 r21 r22 (row-major)
+//   pose  the 9 of R, then px py pz        twist v(3) then w(3)        wrench f(3) then tau(3)
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstring>
+#include <new>
+#include <type_traits>
+#include <utility>
+
+namespace rigidbatch {
+
+template <class T, std::size_t K>
+struct soa_view {
+  static constexpr std::size_t components = K;
+  using scalar = T;
+
+  std::array<T*, K> plane{};
+  std::size_t size = 0;
+
+  constexpr soa_view() = default;
+  constexpr soa_view(const std::array<T*, K>& planes, std::size_t n) : plane(planes), size(n) {}
+  // A read-only view from a mutable one.
+  template <class U, class = std::enable_if_t<std::is_same_v<T, const U>>>
+  constexpr soa_view(const soa_view<U, K>& other) : size(other.size) {  // NOLINT: implicit on purpose
+    for (std::size_t k = 0; k < K; ++k) plane[k] = other.plane[k];
+  }
+
+  T* operator[](std::size_t k) const { return plane[k]; }
+  T& operator()(std::size_t i, std::size_t k) const { return plane[k][i]; }
+  // Elements [first, first + count) as a view of their own.
+  soa_view subview(std::size_t first, std::size_t count) const {
+    soa_view v = *this;
+    for (auto& p : v.plane) p += first;
+    v.size = count;
+    return v;
+  }
+};
+
+template <class T, std::size_t K>
+class soa_batch {
+ public:
+  static constexpr std::size_t components = K;
+  static constexpr std::size_t alignment = 64;
+  using scalar = T;
+
+  soa_batch() = default;
+  explicit soa_batch(std::size_t n) { allocate(n); }
+  soa_batch(const soa_batch& o) : soa_batch(o.size_) {
+    if (size_) std::memcpy(data_, o.data_, K * stride_ * sizeof(T));
+  }
+  soa_batch(soa_batch&& o) noexcept { swap(o); }
+  soa_batch& operator=(soa_batch o) noexcept { swap(o); return *this; }
+  ~soa_batch() { release(); }
+
+  void swap(soa_batch& o) noexcept {
+    std::swap(data_, o.data_);
+    std::swap(size_, o.size_);
+    std::swap(stride_, o.stride_);
+  }
+
+  std::size_t size() const { return size_; }
+  // Scalars between the starts of two planes: size() rounded up to whole 64-byte lines.
+  std::size_t plane_stride() const { return stride_; }
+  T* plane(std::size_t k) { return data_ + k * stride_; }
+  const T* plane(std::size_t k) const { return data_ + k * stride_; }
+  T& operator()(std::size_t i, std::size_t k) { return plane(k)[i]; }
+  const T& operator()(std::size_t i, std::size_t k) const { return plane(k)[i]; }
+
+  soa_view<T, K> view() {
+    std::array<T*, K> p{};
+    for (std::size_t k = 0; k < K; ++k) p[k] = plane(k);
+    return {p, size_};
+  }
+  soa_view<const T, K> view() const {
+    std::array<const T*, K> p{};
+    for (std::size_t k = 0; k < K; ++k) p[k] = plane(k);
+    return {p, size_};
+  }
+  operator soa_view<T, K>() { return view(); }              // NOLINT: implicit on purpose
+  operator soa_view<const T, K>() const { return view(); }  // NOLINT: implicit on purpose
+
+ private:
+  void allocate(std::size_t n) {
+    constexpr std::size_t per_line = alignment / sizeof(T);
+    size_ = n;
+    stride_ = (n + per_line - 1) / per_line * per_line;
+    if (stride_ == 0) return;
+    data_ = static_cast<T*>(::operator new(K * stride_ * sizeof(T), std::align_val_t{alignment}));
+    std::fill(data_, data_ + K * stride_, T(0));
+  }
+  void release() noexcept {
+    if (data_) ::operator delete(data_, std::align_val_t{alignment});
+    data_ = nullptr;
+  }
+
+  T* data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t stride_ = 0;
+};
+
+// Named kinds. *_view is read-write, const_*_view read-only, *_batch owning.
+template <class T> using vec3_view = soa_view<T, 3>;
+template <class T> using const_vec3_view = soa_view<const T, 3>;
+template <class T> using vec3_batch = soa_batch<T, 3>;
+template <class T> using quat_view = soa_view<T, 4>;
+template <class T> using const_quat_view = soa_view<const T, 4>;
+template <class T> using quat_batch = soa_batch<T, 4>;
+template <class T> using rot3_view = soa_view<T, 9>;
+template <class T> using const_rot3_view = soa_view<const T, 9>;
+template <class T> using rot3_batch = soa_batch<T, 9>;
+template <class T> using pose_view = soa_view<T, 12>;
+template <class T> using const_pose_view = soa_view<const T, 12>;
+template <class T> using pose_batch = soa_batch<T, 12>;
+template <class T> using twist_view = soa_view<T, 6>;
+template <class T> using const_twist_view = soa_view<const T, 6>;
+template <class T> using twist_batch = soa_batch<T, 6>;
+
+}  // namespace rigidbatch

@@ -1,0 +1,66 @@
+#include "driver/parallel.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+
+#include "rigidbatch/dispatch.hpp"
+#include "rigidbatch/error.hpp"
+
+namespace rigidbatch::detail {
+namespace {
+std::atomic<int> requested_threads{0};
+constexpr std::size_t max_planes = 64;
+}  // namespace
+
+int threads_for(std::size_t n) {
+  if (n < parallel_threshold) return 1;
+  const int requested = requested_threads.load(std::memory_order_relaxed);
+  const int t = requested > 0 ? requested : omp_get_max_threads();
+  const std::size_t chunks = (n + parallel_chunk - 1) / parallel_chunk;
+  return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(t, 1)), chunks));
+}
+
+template <class T>
+void run_parallel(kernel_fn<T> fn, const T* const* in, std::size_t n_in, const T* uniform,
+                  T* const* out, std::size_t n_out, std::size_t n) {
+  const int threads = threads_for(n);
+  if (threads <= 1) {
+    fn(in, uniform, out, n);
+    return;
+  }
+  const std::int64_t chunks = static_cast<std::int64_t>((n + parallel_chunk - 1) / parallel_chunk);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const std::size_t first = static_cast<std::size_t>(c) * parallel_chunk;
+    const std::size_t count = std::min(parallel_chunk, n - first);
+    const T* in_c[max_planes];
+    T* out_c[max_planes];
+    for (std::size_t k = 0; k < n_in; ++k) in_c[k] = in[k] + first;
+    for (std::size_t k = 0; k < n_out; ++k) out_c[k] = out[k] + first;
+    fn(in_c, uniform, out_c, count);
+  }
+}
+
+template void run_parallel<float>(kernel_fn<float>, const float* const*, std::size_t, const float*,
+                                  float* const*, std::size_t, std::size_t);
+template void run_parallel<double>(kernel_fn<double>, const double* const*, std::size_t,
+                                   const double*, double* const*, std::size_t, std::size_t);
+
+}  // namespace rigidbatch::detail
+
+namespace rigidbatch {
+
+void set_num_threads(int n) {
+  if (n < 0) throw error("rigidbatch::set_num_threads: 'n' is " + std::to_string(n) + "; it must be >= 0");
+  detail::requested_threads.store(n, std::memory_order_relaxed);
+}
+
+int num_threads() {
+  const int requested = detail::requested_threads.load(std::memory_order_relaxed);
+  return requested > 0 ? requested : omp_get_max_threads();
+}
+
+}  // namespace rigidbatch

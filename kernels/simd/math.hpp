@@ -1,0 +1,41 @@
+#pragma once
+// Arithmetic the register kernels share. Everything is a template on the register type, so each
+// ISA gets its own copy (a non-template inline function here would be an ODR hazard).
+#include <cstddef>
+
+#include <xsimd/xsimd.hpp>
+
+namespace rigidbatch::detail {
+
+using xsimd::abs;
+using xsimd::atan2;
+using xsimd::fma;
+using xsimd::fms;
+using xsimd::fnma;
+using xsimd::max;
+using xsimd::min;
+using xsimd::select;
+using xsimd::sincos;
+using xsimd::sqrt;
+
+// x*x + y*y + z*z.
+template <class B>
+B norm2(const B& x, const B& y, const B& z) {
+  return fma(x, x, fma(y, y, z * z));
+}
+
+}  // namespace rigidbatch::detail
+
+namespace rigidbatch::detail {
+
+// 0 in lanes where every one of the n registers is finite, NaN where any is NaN or +-Inf.
+// Adding it to every output makes a non-finite input poison the whole element, so it can never
+// come out as a finite (and wrong) value, and costs n adds and one multiply.
+template <class B>
+B nonfinite_poison(const B* x, std::size_t n) {
+  B sum = x[0];
+  for (std::size_t k = 1; k < n; ++k) sum += x[k];
+  return sum * B(0);
+}
+
+}  // namespace rigidbatch::detail

@@ -1,0 +1,53 @@
+#pragma once
+// Register kernels: the rotation matrix of a rotation vector (Rodrigues' formula).
+#include "simd/math.hpp"
+
+namespace rigidbatch::detail {
+
+// The coefficients of R = I + a*hat(phi) + b*hat(phi)^2 and the half-angle sin/cos they come from:
+// a = sin(t)/t = 2 s c / t and b = (1 - cos t)/t^2 = 2 (s/t)^2 with s = sin(t/2), c = cos(t/2).
+// The half-angle form has no cancellation for small t; at t = 0 (including t^2 underflowing to 0)
+// the limits a = 1, b = 1/2 are selected. `theta` is returned for callers that need it.
+template <class B>
+struct rodrigues_coefficients {
+  B theta, s, c, a, b;
+};
+
+template <class B>
+rodrigues_coefficients<B> rodrigues(const B& x, const B& y, const B& z) {
+  const B theta2 = fma(x, x, fma(y, y, z * z));
+  const B theta = sqrt(theta2);
+  const auto zero = theta == B(0);
+  const B safe_theta = select(zero, B(1), theta);
+  const auto sc = sincos(B(0.5) * theta);
+  const B s_over_t = sc.first / safe_theta;
+  const B a = select(zero, B(1), B(2) * s_over_t * sc.second);
+  const B b = select(zero, B(0.5), B(2) * s_over_t * s_over_t);
+  return {theta, sc.first, sc.second, a, b};
+}
+
+// R = I + a*hat(w) + b*hat(w)^2, written out with hat(w)^2 = w w^T - |w|^2 I.
+template <class B>
+void rodrigues_matrix(const B& x, const B& y, const B& z, const B& a, const B& b, B* R) {
+  const B bx = b * x, by = b * y, bz = b * z;
+  const B ax = a * x, ay = a * y, az = a * z;
+  const B bxy = bx * y, bxz = bx * z, byz = by * z;
+  R[0] = fnma(by, y, fnma(bz, z, B(1)));
+  R[1] = bxy - az;
+  R[2] = bxz + ay;
+  R[3] = bxy + az;
+  R[4] = fnma(bx, x, fnma(bz, z, B(1)));
+  R[5] = byz - ax;
+  R[6] = bxz - ay;
+  R[7] = byz + ax;
+  R[8] = fnma(bx, x, fnma(by, y, B(1)));
+}
+
+// R = exp(hat(phi)).
+template <class B>
+void so3_exp(const B* phi, B* R) {
+  const auto k = rodrigues(phi[0], phi[1], phi[2]);
+  rodrigues_matrix(phi[0], phi[1], phi[2], k.a, k.b, R);
+}
+
+}  // namespace rigidbatch::detail
