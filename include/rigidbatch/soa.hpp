@@ -69,7 +69,8 @@ class soa_batch {
   }
 
   std::size_t size() const { return size_; }
-  // Scalars between the starts of two planes: size() rounded up to whole 64-byte lines.
+  // Scalars between the starts of two planes: size() rounded up to whole 64-byte lines (plus one
+  // line where that would be a multiple of 4 KiB).
   std::size_t plane_stride() const { return stride_; }
   T* plane(std::size_t k) { return data_ + k * stride_; }
   const T* plane(std::size_t k) const { return data_ + k * stride_; }
@@ -94,6 +95,9 @@ class soa_batch {
     constexpr std::size_t per_line = alignment / sizeof(T);
     size_ = n;
     stride_ = (n + per_line - 1) / per_line * per_line;
+    // Planes a multiple of 4 KiB apart would all map to the same L1 sets (and alias in the
+    // store-to-load check): one more line per plane spreads them out.
+    if (stride_ && (stride_ * sizeof(T)) % 4096 == 0) stride_ += per_line;
     if (stride_ == 0) return;
     data_ = static_cast<T*>(::operator new(K * stride_ * sizeof(T), std::align_val_t{alignment}));
     std::fill(data_, data_ + K * stride_, T(0));

@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <cstring>
 
+#include "simd/math.hpp"
+
 namespace rigidbatch::detail {
 
 template <std::size_t N>
@@ -26,15 +28,26 @@ void run_batch(const T* const* in, const T* uniform, T* const* out, std::size_t 
   B u[at_least_one<NU>];
   for (std::size_t k = 0; k < NU; ++k) u[k] = B(uniform[k]);
 
-  B x[at_least_one<NI>];
-  B y[at_least_one<NO>];
+  // Local copies of the plane pointers: the compiler cannot prove the stores leave in[] and out[]
+  // unchanged, and would reload every pointer on every block.
+  const T* src[at_least_one<NI>];
+  T* dst[at_least_one<NO>];
+  RB_UNROLL for (std::size_t k = 0; k < NI; ++k) src[k] = in[k];
+  RB_UNROLL for (std::size_t k = 0; k < NO; ++k) dst[k] = out[k];
+
+  // Fully unrolled and scoped to one block, the register arrays x and y live in registers.
   std::size_t i = 0;
   for (; i + W <= n; i += W) {
-    for (std::size_t k = 0; k < NI; ++k) x[k] = B::load_unaligned(in[k] + i);
+    B x[at_least_one<NI>];
+    B y[at_least_one<NO>];
+    RB_UNROLL for (std::size_t k = 0; k < NI; ++k) x[k] = B::load_unaligned(src[k] + i);
     Op::apply(x, u, y);
-    for (std::size_t k = 0; k < NO; ++k) y[k].store_unaligned(out[k] + i);
+    RB_UNROLL for (std::size_t k = 0; k < NO; ++k) y[k].store_unaligned(dst[k] + i);
   }
   if (i == n) return;
+
+  B x[at_least_one<NI>];
+  B y[at_least_one<NO>];
 
   const std::size_t rest = n - i;
   alignas(64) T buf[W];

@@ -5,6 +5,13 @@
 
 #include <xsimd/xsimd.hpp>
 
+// Loops over registers must unroll completely: only then do arrays of registers stay in registers
+// instead of going through the stack.
+#define RB_UNROLL _Pragma("GCC unroll 64")
+// Register kernels are always inlined into the driver's loop: a call would pass every register
+// through the stack (and GCC at -O2 leaves even 3x3 products out of line).
+#define RB_KERNEL inline __attribute__((always_inline))
+
 namespace rigidbatch::detail {
 
 using xsimd::abs;
@@ -20,7 +27,7 @@ using xsimd::sqrt;
 
 // x*x + y*y + z*z.
 template <class B>
-B norm2(const B& x, const B& y, const B& z) {
+RB_KERNEL B norm2(const B& x, const B& y, const B& z) {
   return fma(x, x, fma(y, y, z * z));
 }
 
@@ -32,9 +39,9 @@ namespace rigidbatch::detail {
 // Adding it to every output makes a non-finite input poison the whole element, so it can never
 // come out as a finite (and wrong) value, and costs n adds and one multiply.
 template <class B>
-B nonfinite_poison(const B* x, std::size_t n) {
+RB_KERNEL B nonfinite_poison(const B* x, std::size_t n) {
   B sum = x[0];
-  for (std::size_t k = 1; k < n; ++k) sum += x[k];
+  RB_UNROLL for (std::size_t k = 1; k < n; ++k) sum += x[k];
   return sum * B(0);
 }
 

@@ -14,7 +14,7 @@ struct rodrigues_coefficients {
 };
 
 template <class B>
-rodrigues_coefficients<B> rodrigues(const B& x, const B& y, const B& z) {
+RB_KERNEL rodrigues_coefficients<B> rodrigues(const B& x, const B& y, const B& z) {
   const B theta2 = fma(x, x, fma(y, y, z * z));
   const B theta = sqrt(theta2);
   const auto zero = theta == B(0);
@@ -28,7 +28,7 @@ rodrigues_coefficients<B> rodrigues(const B& x, const B& y, const B& z) {
 
 // R = I + a*hat(w) + b*hat(w)^2, written out with hat(w)^2 = w w^T - |w|^2 I.
 template <class B>
-void rodrigues_matrix(const B& x, const B& y, const B& z, const B& a, const B& b, B* R) {
+RB_KERNEL void rodrigues_matrix(const B& x, const B& y, const B& z, const B& a, const B& b, B* R) {
   const B bx = b * x, by = b * y, bz = b * z;
   const B ax = a * x, ay = a * y, az = a * z;
   const B bxy = bx * y, bxz = bx * z, byz = by * z;
@@ -45,7 +45,7 @@ void rodrigues_matrix(const B& x, const B& y, const B& z, const B& a, const B& b
 
 // R = exp(hat(phi)).
 template <class B>
-void so3_exp(const B* phi, B* R) {
+RB_KERNEL void so3_exp(const B* phi, B* R) {
   const auto k = rodrigues(phi[0], phi[1], phi[2]);
   rodrigues_matrix(phi[0], phi[1], phi[2], k.a, k.b, R);
 }

@@ -9,7 +9,7 @@ namespace rigidbatch::detail {
 // of off-diagonal entries divided by it: no component is ever a small square root, so every
 // component keeps full absolute accuracy, including near theta = pi. Ties pick the earliest.
 template <class B>
-void rot3_to_quat_shepperd(const B* R, B* q) {
+RB_KERNEL void rot3_to_quat_shepperd(const B* R, B* q) {
   const B &r00 = R[0], &r01 = R[1], &r02 = R[2];
   const B &r10 = R[3], &r11 = R[4], &r12 = R[5];
   const B &r20 = R[6], &r21 = R[7], &r22 = R[8];
