@@ -1,8 +1,9 @@
-# rigidbatch_bench: Google Benchmark rows for every operation (see bench/main.cpp).
+# rigidbatch_bench: Google Benchmark rows for every operation (see bench/main.cpp); each family's
+# rows live in bench/<family>_bench.cpp.
+file(GLOB family_benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 add_executable(rigidbatch_bench
   main.cpp
-  stream_bench.cpp
-  so3_bench.cpp
+  ${family_benches}
   support/harness.cpp
   support/summary_reporter.cpp)
 target_include_directories(rigidbatch_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -10,12 +10,14 @@ set(RIGIDBATCH_FLAGS_avx512 -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512v
     -Wno-maybe-uninitialized -Wno-uninitialized)
 
 # Families come from families.def, the list the dispatch table also reads.
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/families.def family_lines REGEX "X\\(([a-z0-9_]+), isa\\)")
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/families.def families_def)
+string(REGEX MATCHALL "X\\([a-z0-9_]+, isa\\)" family_entries "${families_def}")
 set(RIGIDBATCH_FAMILIES "")
-foreach(line IN LISTS family_lines)
-  string(REGEX REPLACE ".*X\\(([a-z0-9_]+), isa\\).*" "\\1" family "${line}")
+foreach(entry IN LISTS family_entries)
+  string(REGEX REPLACE "X\\(([a-z0-9_]+), isa\\)" "\\1" family "${entry}")
   list(APPEND RIGIDBATCH_FAMILIES ${family})
 endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS families.def)
 
 set(isa_sources "")
 foreach(FAMILY IN LISTS RIGIDBATCH_FAMILIES)
@@ -31,9 +33,11 @@ foreach(FAMILY IN LISTS RIGIDBATCH_FAMILIES)
 endforeach()
 set(RIGIDBATCH_ISA_SOURCES ${isa_sources} PARENT_SCOPE)
 
+# Baseline sources: the public entry points of every family (api/<family>.cpp and friends),
+# argument checks, dispatch and threading.
+file(GLOB api_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
 add_library(rigidbatch
-  api/checked_call.cpp
-  api/so3.cpp
+  ${api_sources}
   dispatch/cpu_features.cpp
   dispatch/dispatch.cpp
   driver/parallel.cpp

@@ -7,9 +7,11 @@ target_include_directories(rigidbatch_test_support INTERFACE ${CMAKE_CURRENT_SOU
 target_link_libraries(rigidbatch_test_support INTERFACE rigidbatch Eigen3::Eigen GTest::gtest_main
   rigidbatch_warnings)
 
-set(RIGIDBATCH_TESTS so3_test)
-foreach(t IN LISTS RIGIDBATCH_TESTS)
-  add_executable(${t} ${t}.cpp)
+# One executable per tests/<name>_test.cpp.
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src IN LISTS test_sources)
+  get_filename_component(t ${src} NAME_WE)
+  add_executable(${t} ${src})
   target_link_libraries(${t} PRIVATE rigidbatch_test_support)
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()

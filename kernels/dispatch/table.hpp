@@ -13,6 +13,8 @@ template <class T>
 struct kernel_table {
 #define RB_OP(name, op) kernel_fn<T> name = nullptr;
 #include "so3/ops.def"
+#include "quat/ops.def"
+#include "se3/ops.def"
 #undef RB_OP
 };
 

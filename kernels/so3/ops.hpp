@@ -3,15 +3,9 @@
 #include "so3/log.hpp"
 #include "so3/products.hpp"
 #include "so3/rodrigues.hpp"
+#include "driver/op_shape.hpp"
 
 namespace rigidbatch::detail {
-
-// Shapes of an operation: inputs/outputs are planes per element, uniforms are scalars shared by
-// the whole batch (broadcast into registers once).
-template <std::size_t In, std::size_t Out, std::size_t Uniform = 0>
-struct op_shape {
-  static constexpr std::size_t inputs = In, outputs = Out, uniforms = Uniform;
-};
 
 struct so3_exp_op : op_shape<3, 9> {
   template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { so3_exp(in, out); }

@@ -4,13 +4,16 @@
 
 namespace rigidbatch::detail {
 
-// The coefficients of R = I + a*hat(phi) + b*hat(phi)^2 and the half-angle sin/cos they come from:
-// a = sin(t)/t = 2 s c / t and b = (1 - cos t)/t^2 = 2 (s/t)^2 with s = sin(t/2), c = cos(t/2).
-// The half-angle form has no cancellation for small t; at t = 0 (including t^2 underflowing to 0)
-// the limits a = 1, b = 1/2 are selected. `theta` is returned for callers that need it.
+// The coefficients of R = I + a*hat(phi) + b*hat(phi)^2 and the half-angle values they come from,
+// for t = |phi|:
+//   theta2      t^2
+//   s_over_t    sin(t/2) / t        (limit 1/2 at t = 0)
+//   c           cos(t/2)            (the quaternion of R is (c, phi * s_over_t))
+//   a           sin(t) / t     = 2 s_over_t c
+//   b           (1 - cos t)/t^2 = 2 s_over_t^2   (no cancellation for small t)
 template <class B>
 struct rodrigues_coefficients {
-  B theta, s, c, a, b;
+  B theta2, s_over_t, c, a, b;
 };
 
 template <class B>
@@ -20,10 +23,10 @@ RB_KERNEL rodrigues_coefficients<B> rodrigues(const B& x, const B& y, const B& z
   const auto zero = theta == B(0);
   const B safe_theta = select(zero, B(1), theta);
   const auto sc = sincos(B(0.5) * theta);
-  const B s_over_t = sc.first / safe_theta;
-  const B a = select(zero, B(1), B(2) * s_over_t * sc.second);
-  const B b = select(zero, B(0.5), B(2) * s_over_t * s_over_t);
-  return {theta, sc.first, sc.second, a, b};
+  const B s_over_t = select(zero, B(0.5), sc.first / safe_theta);
+  const B a = B(2) * s_over_t * sc.second;
+  const B b = B(2) * s_over_t * s_over_t;
+  return {theta2, s_over_t, sc.second, a, b};
 }
 
 // R = I + a*hat(w) + b*hat(w)^2, written out with hat(w)^2 = w w^T - |w|^2 I.
