@@ -1,0 +1,129 @@
+// The shared driver: results independent of thread count and chunking, in-place use, tails.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "rigidbatch/dispatch.hpp"
+#include "rigidbatch/so3.hpp"
+#include "support/isa_test.hpp"
+#include "support/so3_inputs.hpp"
+
+namespace rigidbatch::test {
+namespace {
+
+class Driver : public IsaTest {};
+RIGIDBATCH_INSTANTIATE_FOR_EVERY_ISA(Driver);
+
+template <class T, std::size_t K>
+bool bit_identical(const soa_batch<T, K>& a, const soa_batch<T, K>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < K; ++k)
+    if (std::memcmp(a.plane(k), b.plane(k), a.size() * sizeof(T)) != 0) return false;
+  return true;
+}
+
+template <class T>
+void check_thread_counts() {
+  // Large and odd: many chunks, a partial last chunk, and a tail inside it.
+  const std::size_t n = 1000003;
+  const auto phi = random_rotation_vectors<T>(n, 10 * pi_ld, 21);
+  rot3_batch<T> one(n);
+  set_num_threads(1);
+  so3_exp(phi, one);
+  for (int threads : {2, 3, 8}) {
+    set_num_threads(threads);
+    rot3_batch<T> many(n);
+    so3_exp(phi, many);
+    EXPECT_TRUE(bit_identical(one, many)) << threads << " threads";
+    vec3_batch<T> log1(n), logn(n);
+    so3_log(one, logn);
+    set_num_threads(1);
+    so3_log(one, log1);
+    EXPECT_TRUE(bit_identical(log1, logn)) << "so3_log, " << threads << " threads";
+  }
+  set_num_threads(0);
+}
+TEST_P(Driver, ResultsDoNotDependOnThreadCount) {
+  check_thread_counts<float>();
+  check_thread_counts<double>();
+}
+
+// An element's result does not depend on where it sits: in a full register, in the tail, in a
+// batch of one.
+template <class T>
+void check_position_independence(const std::string& isa) {
+  const std::size_t w = register_width<T>(isa);
+  const auto phi = random_rotation_vectors<T>(3 * w + 3, pi_ld, 22);
+  rot3_batch<T> all(phi.size());
+  so3_exp(phi, all);
+  for (std::size_t i = 0; i < phi.size(); ++i) {
+    vec3_batch<T> single(1);
+    for (int k = 0; k < 3; ++k) single(0, k) = phi(i, k);
+    rot3_batch<T> R(1);
+    so3_exp(single, R);
+    for (int k = 0; k < 9; ++k) ASSERT_EQ(R(0, k), all(i, k)) << "element " << i;
+  }
+}
+TEST_P(Driver, ElementResultDoesNotDependOnPosition) {
+  check_position_independence<float>(GetParam());
+  check_position_independence<double>(GetParam());
+}
+
+// Views over the middle of a larger allocation: nothing outside [first, first + n) is touched.
+template <class T>
+void check_no_access_outside(const std::string& isa) {
+  const std::size_t w = register_width<T>(isa);
+  for (std::size_t n : {std::size_t(1), w - 1, w + 1, 5 * w + 3}) {
+    const auto phi = random_rotation_vectors<T>(n + 2, pi_ld, 23);
+    rot3_batch<T> R(n + 2);
+    for (std::size_t k = 0; k < 9; ++k)
+      for (std::size_t i = 0; i < n + 2; ++i) R(i, k) = T(-7);
+    const_vec3_view<T> in = const_vec3_view<T>(phi.view()).subview(1, n);
+    so3_exp(in, R.view().subview(1, n));
+    for (std::size_t k = 0; k < 9; ++k) {
+      EXPECT_EQ(R(0, k), T(-7)) << "wrote before the batch, n = " << n;
+      EXPECT_EQ(R(n + 1, k), T(-7)) << "wrote after the batch, n = " << n;
+    }
+  }
+}
+TEST_P(Driver, TailStaysInsideTheBatch) {
+  check_no_access_outside<float>(GetParam());
+  check_no_access_outside<double>(GetParam());
+}
+
+// In place: an output plane that is exactly an input plane.
+template <class T>
+void check_in_place() {
+  const std::size_t n = 100003;
+  const auto R = random_rotations<T>(n, 24);
+  rot3_batch<T> out(n), inplace = R;
+  so3_inverse(R, out);
+  so3_inverse(inplace, inplace);
+  EXPECT_TRUE(bit_identical(out, inplace)) << "so3_inverse in place";
+
+  const auto p = random_points<T>(n, 5, 25);
+  vec3_batch<T> q(n), q_inplace = p;
+  so3_apply(R, p, q);
+  so3_apply(R, q_inplace, q_inplace);
+  EXPECT_TRUE(bit_identical(q, q_inplace)) << "so3_apply in place";
+
+  // The output's planes may be the input's planes in another order: writing x to plane 2 and z
+  // to plane 0 swaps them.
+  vec3_batch<T> swapped = p;
+  vec3_view<T> v = swapped.view();
+  std::swap(v.plane[0], v.plane[2]);
+  T R0[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  so3_apply(R0, swapped, v);
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(swapped(i, 0), p(i, 2));
+    ASSERT_EQ(swapped(i, 1), p(i, 1));
+    ASSERT_EQ(swapped(i, 2), p(i, 0));
+  }
+}
+TEST_P(Driver, InPlaceUseGivesTheSameResult) {
+  check_in_place<float>();
+  check_in_place<double>();
+}
+
+}  // namespace
+}  // namespace rigidbatch::test
