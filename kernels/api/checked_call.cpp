@@ -21,15 +21,38 @@ std::string plane_name(const char* name, std::size_t k) {
   return "plane " + std::to_string(k) + " of " + quoted(name);
 }
 
-// [a, a + n) and [b, b + n) share a byte.
+// The scalars a strided plane of n elements touches: n > 0 elements from p, `stride` apart.
+struct extent {
+  std::uintptr_t first, last;  // byte addresses of the first and one past the last scalar
+  std::size_t stride;
+  std::uintptr_t start;
+};
+
 template <class T>
-bool overlap(const T* a, const T* b, std::size_t n) {
-  const auto x = reinterpret_cast<std::uintptr_t>(a), y = reinterpret_cast<std::uintptr_t>(b);
-  const std::uintptr_t bytes = n * sizeof(T);
-  return x < y + bytes && y < x + bytes;
+extent extent_of(const T* p, std::size_t stride, std::size_t n) {
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  return {a, a + ((n - 1) * stride + 1) * sizeof(T), stride, a};
+}
+
+template <class T>
+bool share_memory(const extent& a, const extent& b) {
+  if (!(a.first < b.last && b.first < a.last)) return false;
+  // Same stride with starts not a whole number of elements apart: interleaved components of one
+  // array of structs, which never touch the same scalar.
+  if (a.stride == b.stride && a.stride > 1) {
+    const std::uintptr_t d = a.start > b.start ? a.start - b.start : b.start - a.start;
+    if (d % (a.stride * sizeof(T)) != 0) return false;
+  }
+  return true;
 }
 
 }  // namespace
+
+void check_stride(const char* function, std::size_t stride, std::size_t minimum) {
+  if (stride < minimum)
+    fail(function, "'stride' is " + std::to_string(stride) + " scalars; it must be at least " +
+                       std::to_string(minimum));
+}
 
 template <class T>
 void check_arguments(const char* function, std::initializer_list<input_arg<T>> inputs,
@@ -51,18 +74,22 @@ void check_arguments(const char* function, std::initializer_list<input_arg<T>> i
     for (std::size_t k = 0; k < a.components; ++k)
       if (!a.planes[k]) fail(function, plane_name(a.name, k) + " is null (size " + std::to_string(n) + ")");
 
+  auto stride = [](const auto& a, std::size_t k) { return a.strides ? a.strides[k] : std::size_t(1); };
   for (auto a = outputs.begin(); a != outputs.end(); ++a) {
     for (std::size_t k = 0; k < a->components; ++k) {
+      const extent ea = extent_of(a->planes[k], stride(*a, k), n);
       for (auto b = a; b != outputs.end(); ++b)
         for (std::size_t j = (b == a ? k + 1 : 0); j < b->components; ++j)
-          if (overlap(a->planes[k], b->planes[j], n))
+          if (share_memory<T>(ea, extent_of(b->planes[j], stride(*b, j), n)))
             fail(function, "output " + plane_name(a->name, k) + " overlaps output " +
                                plane_name(b->name, j));
       for (const auto& i : inputs)
-        for (std::size_t j = 0; j < i.components; ++j)
-          if (a->planes[k] != i.planes[j] && overlap<T>(a->planes[k], i.planes[j], n))
+        for (std::size_t j = 0; j < i.components; ++j) {
+          const bool same = a->planes[k] == i.planes[j] && stride(*a, k) == stride(i, j);
+          if (!same && share_memory<T>(ea, extent_of(i.planes[j], stride(i, j), n)))
             fail(function, "output " + plane_name(a->name, k) + " partly overlaps input " +
                                plane_name(i.name, j) + " (in-place use needs the very same plane)");
+        }
     }
   }
 }
@@ -77,12 +104,24 @@ void checked_call(const char* function, kernel_fn<T> kernel_table<T>::*entry,
   if (n == 0) return;
   const T* in_planes[max_planes];
   T* out_planes[max_planes];
+  std::size_t in_strides[max_planes], out_strides[max_planes];
   std::size_t n_in = 0, n_out = 0;
+  bool strided_in = false, strided_out = false;
   for (const auto& a : inputs)
-    for (std::size_t k = 0; k < a.components; ++k) in_planes[n_in++] = a.planes[k];
+    for (std::size_t k = 0; k < a.components; ++k, ++n_in) {
+      in_planes[n_in] = a.planes[k];
+      in_strides[n_in] = a.strides ? a.strides[k] : 1;
+      strided_in |= in_strides[n_in] != 1;
+    }
   for (const auto& a : outputs)
-    for (std::size_t k = 0; k < a.components; ++k) out_planes[n_out++] = a.planes[k];
-  run_parallel(fn, in_planes, n_in, uniform, out_planes, n_out, n);
+    for (std::size_t k = 0; k < a.components; ++k, ++n_out) {
+      out_planes[n_out] = a.planes[k];
+      out_strides[n_out] = a.strides ? a.strides[k] : 1;
+      strided_out |= out_strides[n_out] != 1;
+    }
+  const batch_args<T> args{in_planes, strided_in ? in_strides : nullptr, uniform, out_planes,
+                           strided_out ? out_strides : nullptr};
+  run_parallel(fn, args, n_in, n_out, n);
 }
 
 #define RB_INSTANTIATE(T)                                                                      \

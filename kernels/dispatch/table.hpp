@@ -4,10 +4,22 @@
 
 namespace rigidbatch::detail {
 
-// in: one pointer per input plane; uniform: scalars shared by every element (may be null when the
-// operation has none); out: one pointer per output plane; n elements.
+// The planes of one call. Element i of input plane k is in[k][i * in_stride[k]] (likewise for
+// outputs); a null stride array means every plane of that side is contiguous (stride 1), the SoA
+// fast path. Strides other than 1 are array-of-structs layouts: interleaved xyz (stride 3),
+// 16-byte points (4), arrays of Eigen matrices (9, 16, ...). uniform: scalars shared by every
+// element (null when the operation has none).
 template <class T>
-using kernel_fn = void (*)(const T* const* in, const T* uniform, T* const* out, std::size_t n);
+struct batch_args {
+  const T* const* in;
+  const std::size_t* in_stride;
+  const T* uniform;
+  T* const* out;
+  const std::size_t* out_stride;
+};
+
+template <class T>
+using kernel_fn = void (*)(const batch_args<T>& args, std::size_t n);
 
 template <class T>
 struct kernel_table {

@@ -24,11 +24,11 @@ int threads_for(std::size_t n) {
 }
 
 template <class T>
-void run_parallel(kernel_fn<T> fn, const T* const* in, std::size_t n_in, const T* uniform,
-                  T* const* out, std::size_t n_out, std::size_t n) {
+void run_parallel(kernel_fn<T> fn, const batch_args<T>& args, std::size_t n_in, std::size_t n_out,
+                  std::size_t n) {
   const int threads = threads_for(n);
   if (threads <= 1) {
-    fn(in, uniform, out, n);
+    fn(args, n);
     return;
   }
   const std::int64_t chunks = static_cast<std::int64_t>((n + parallel_chunk - 1) / parallel_chunk);
@@ -38,16 +38,17 @@ void run_parallel(kernel_fn<T> fn, const T* const* in, std::size_t n_in, const T
     const std::size_t count = std::min(parallel_chunk, n - first);
     const T* in_c[max_planes];
     T* out_c[max_planes];
-    for (std::size_t k = 0; k < n_in; ++k) in_c[k] = in[k] + first;
-    for (std::size_t k = 0; k < n_out; ++k) out_c[k] = out[k] + first;
-    fn(in_c, uniform, out_c, count);
+    for (std::size_t k = 0; k < n_in; ++k) in_c[k] = args.in[k] + first * (args.in_stride ? args.in_stride[k] : 1);
+    for (std::size_t k = 0; k < n_out; ++k) out_c[k] = args.out[k] + first * (args.out_stride ? args.out_stride[k] : 1);
+    const batch_args<T> chunk{in_c, args.in_stride, args.uniform, out_c, args.out_stride};
+    fn(chunk, count);
   }
 }
 
-template void run_parallel<float>(kernel_fn<float>, const float* const*, std::size_t, const float*,
-                                  float* const*, std::size_t, std::size_t);
-template void run_parallel<double>(kernel_fn<double>, const double* const*, std::size_t,
-                                   const double*, double* const*, std::size_t, std::size_t);
+template void run_parallel<float>(kernel_fn<float>, const batch_args<float>&, std::size_t, std::size_t,
+                                  std::size_t);
+template void run_parallel<double>(kernel_fn<double>, const batch_args<double>&, std::size_t, std::size_t,
+                                   std::size_t);
 
 }  // namespace rigidbatch::detail
 

@@ -18,7 +18,7 @@ int threads_for(std::size_t n);
 // fn over the batch, in chunks on threads_for(n) threads. Every element is computed by the same
 // register kernel whatever the chunking, so results do not depend on the thread count.
 template <class T>
-void run_parallel(kernel_fn<T> fn, const T* const* in, std::size_t n_in, const T* uniform,
-                  T* const* out, std::size_t n_out, std::size_t n);
+void run_parallel(kernel_fn<T> fn, const batch_args<T>& args, std::size_t n_in, std::size_t n_out,
+                  std::size_t n);
 
 }  // namespace rigidbatch::detail
