@@ -7,6 +7,8 @@
 // plane is null while the size is not 0, or outputs overlap each other or partly overlap an input.
 // An output plane may be exactly an input plane (in place): every function here supports that.
 // NaN or Inf in an element gives NaN or Inf in that element's outputs only.
+#include <cstddef>
+
 #include "rigidbatch/soa.hpp"
 
 namespace rigidbatch {
@@ -36,5 +38,10 @@ void so3_apply(const_rot3_view<double> R, const_vec3_view<double> p, vec3_view<d
 // q = R p, one rotation (9 scalars, row-major) for every point.
 void so3_apply(const float (&R)[9], const_vec3_view<float> p, vec3_view<float> q);
 void so3_apply(const double (&R)[9], const_vec3_view<double> p, vec3_view<double> q);
+// q = R p for a cloud of n points stored as structs of `stride` scalars, x y z first: packed xyz
+// (3; Eigen::Matrix3Xf) or 16-byte points (4; PCL PointXYZ). q may be p (in place); padding is
+// neither read nor written. Bit-identical to the SoA overload.
+void so3_apply(const float (&R)[9], const float* p, float* q, std::size_t n, std::size_t stride = 3);
+void so3_apply(const double (&R)[9], const double* p, double* q, std::size_t n, std::size_t stride = 3);
 
 }  // namespace rigidbatch

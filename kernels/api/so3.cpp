@@ -34,6 +34,14 @@ template <class T>
 void apply_one_impl(const T (&R)[9], const_vec3_view<T> p, vec3_view<T> q) {
   checked_call<T>("so3_apply", &kernel_table<T>::so3_apply_one, {in("p", p)}, {out("q", q)}, R);
 }
+template <class T>
+void apply_one_aos_impl(const T (&R)[9], const T* p, T* q, std::size_t n, std::size_t stride) {
+  detail::check_stride("so3_apply", stride, 3);
+  constexpr std::array<std::size_t, 3> xyz{0, 1, 2};
+  checked_call<T>("so3_apply", &kernel_table<T>::so3_apply_one,
+                  {in("p", detail::aos_planes<const T, 3>(p, n, stride, xyz))},
+                  {out("q", detail::aos_planes<T, 3>(q, n, stride, xyz))}, R);
+}
 }  // namespace
 
 void so3_exp(const_vec3_view<float> phi, rot3_view<float> R) { exp_impl(phi, R); }
@@ -48,5 +56,7 @@ void so3_apply(const_rot3_view<float> R, const_vec3_view<float> p, vec3_view<flo
 void so3_apply(const_rot3_view<double> R, const_vec3_view<double> p, vec3_view<double> q) { apply_impl(R, p, q); }
 void so3_apply(const float (&R)[9], const_vec3_view<float> p, vec3_view<float> q) { apply_one_impl(R, p, q); }
 void so3_apply(const double (&R)[9], const_vec3_view<double> p, vec3_view<double> q) { apply_one_impl(R, p, q); }
+void so3_apply(const float (&R)[9], const float* p, float* q, std::size_t n, std::size_t stride) { apply_one_aos_impl(R, p, q, n, stride); }
+void so3_apply(const double (&R)[9], const double* p, double* q, std::size_t n, std::size_t stride) { apply_one_aos_impl(R, p, q, n, stride); }
 
 }  // namespace rigidbatch

@@ -27,6 +27,7 @@ struct kernel_table {
 #include "so3/ops.def"
 #include "quat/ops.def"
 #include "se3/ops.def"
+#include "layout/ops.def"
 #undef RB_OP
 };
 
