@@ -1,6 +1,6 @@
 #pragma once
 // Register kernels: the rotation matrix of a rotation vector (Rodrigues' formula).
-#include "simd/math.hpp"
+#include "so3/half_angle.hpp"
 
 namespace rigidbatch::detail {
 
@@ -18,15 +18,11 @@ struct rodrigues_coefficients {
 
 template <class B>
 RB_KERNEL rodrigues_coefficients<B> rodrigues(const B& x, const B& y, const B& z) {
-  const B theta2 = fma(x, x, fma(y, y, z * z));
-  const B theta = sqrt(theta2);
-  const auto zero = theta == B(0);
-  const B safe_theta = select(zero, B(1), theta);
-  const auto sc = sincos(B(0.5) * theta);
-  const B s_over_t = select(zero, B(0.5), sc.first / safe_theta);
-  const B a = B(2) * s_over_t * sc.second;
-  const B b = B(2) * s_over_t * s_over_t;
-  return {theta2, s_over_t, sc.second, a, b};
+  const B theta2 = norm2(x, y, z);
+  const half_angle_values<B> h = half_angle(theta2);
+  const B a = B(2) * h.s_over_t * h.c;
+  const B b = B(2) * h.s_over_t * h.s_over_t;
+  return {theta2, h.s_over_t, h.c, a, b};
 }
 
 // R = I + a*hat(w) + b*hat(w)^2, written out with hat(w)^2 = w w^T - |w|^2 I.

@@ -4,12 +4,14 @@
 
 namespace rigidbatch::detail {
 
-// q = (w, x, y, z) with w >= 0. Of 4w^2, 4x^2, 4y^2, 4z^2 (= 1 + tr R, 1 + r00 - r11 - r22, ...)
-// the largest is taken from a square root, the other three components from sums and differences
-// of off-diagonal entries divided by it: no component is ever a small square root, so every
-// component keeps full absolute accuracy, including near theta = pi. Ties pick the earliest.
+// Shepperd's method: of 4w^2, 4x^2, 4y^2, 4z^2 (= 1 + tr R, 1 + r00 - r11 - r22, ...) the largest,
+// t, stands for its own component, the other three are sums and differences of off-diagonal
+// entries. The result is the quaternion of R times 2 sqrt(t), of either sign: no component is a
+// small square root, so every one keeps full accuracy relative to the whole, near theta = pi too.
+// Ties pick the earliest. Callers that only need ratios of components (the rotation vector) stop
+// here and save the square root and division of normalising. Returns t.
 template <class B>
-RB_KERNEL void rot3_to_quat_shepperd(const B* R, B* q) {
+RB_KERNEL B rot3_to_scaled_quat(const B* R, B* Q) {
   const B &r00 = R[0], &r01 = R[1], &r02 = R[2];
   const B &r10 = R[3], &r11 = R[4], &r12 = R[5];
   const B &r20 = R[6], &r21 = R[7], &r22 = R[8];
@@ -33,17 +35,20 @@ RB_KERNEL void rot3_to_quat_shepperd(const B* R, B* q) {
   const auto is2 = pick2 && !pick3;
   const auto is1 = pick1 && !pick2 && !pick3;
 
-  // Each component is numerator / (2 sqrt(t)); the largest has numerator t. The sign of the scale
-  // makes w >= 0.
-  const B w = select(is3, d2, select(is2, d1, select(is1, d0, t)));
-  const B x = select(is3, s02, select(is2, s01, select(is1, t, d0)));
-  const B y = select(is3, s12, select(is2, t, select(is1, s01, d1)));
-  const B z = select(is3, t, select(is2, s12, select(is1, s02, d2)));
-  const B scale = select(w < B(0), B(-0.5), B(0.5)) / sqrt(t);
-  q[0] = w * scale;
-  q[1] = x * scale;
-  q[2] = y * scale;
-  q[3] = z * scale;
+  Q[0] = select(is3, d2, select(is2, d1, select(is1, d0, t)));
+  Q[1] = select(is3, s02, select(is2, s01, select(is1, t, d0)));
+  Q[2] = select(is3, s12, select(is2, t, select(is1, s01, d1)));
+  Q[3] = select(is3, t, select(is2, s12, select(is1, s02, d2)));
+  return t;
+}
+
+// q = (w, x, y, z), the unit quaternion of R with w >= 0.
+template <class B>
+RB_KERNEL void rot3_to_quat_shepperd(const B* R, B* q) {
+  B Q[4];
+  const B t = rot3_to_scaled_quat(R, Q);
+  const B scale = select(Q[0] < B(0), B(-0.5), B(0.5)) / sqrt(t);
+  RB_UNROLL for (int k = 0; k < 4; ++k) q[k] = Q[k] * scale;
 }
 
 }  // namespace rigidbatch::detail
