@@ -10,21 +10,25 @@ shift
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for obj in "$@"; do
+  # Objects of one ISA (one per family) share flags, so sharing among them is harmless.
   case "$obj" in
-    *_sse2.cpp.o) kind=isa-baseline ;;
-    *_sse4_2.cpp.o|*_avx2.cpp.o|*_avx512.cpp.o) kind=isa ;;
-    *) kind=baseline ;;
+    *_sse2.cpp.o) isa=sse2 ;;
+    *_sse4_2.cpp.o) isa=sse4_2 ;;
+    *_avx2.cpp.o) isa=avx2 ;;
+    *_avx512.cpp.o) isa=avx512 ;;
+    *) isa=baseline ;;
   esac
   # Weak (W, V) definitions; DW.ref.__gxx_personality_v0 is a data pointer to one runtime
   # function, identical everywhere.
   "$nm" --defined-only "$obj" | awk '$2 ~ /^[WVu]$/ {print $3}' |
-    { grep -v '^DW\.ref\.__gxx_personality_v0$' || true; } | sort -u | sed "s|\$| $kind $(basename "$obj")|"
-done > "$tmp/all"
+    { grep -v '^DW\.ref\.__gxx_personality_v0$' || true; } | sort -u | sed "s|\$| $isa|"
+done | sort -u > "$tmp/all"
 status=0
-# Symbols in two or more ISA objects.
+# Symbols in objects of two or more ISAs.
 awk '$2 != "baseline" {print $1}' "$tmp/all" | sort | uniq -d > "$tmp/shared_isa"
-# Symbols in a non-baseline ISA object and in a baseline object.
-awk '$2 == "isa" {print $1}' "$tmp/all" | sort -u > "$tmp/isa"
+# Symbols in an object built with flags above the baseline and in a baseline object (the sse2
+# objects use the baseline's flags).
+awk '$2 != "baseline" && $2 != "sse2" {print $1}' "$tmp/all" | sort -u > "$tmp/isa"
 awk '$2 == "baseline" {print $1}' "$tmp/all" | sort -u > "$tmp/base"
 comm -12 "$tmp/isa" "$tmp/base" > "$tmp/shared_base"
 for f in shared_isa shared_base; do
