@@ -48,6 +48,24 @@ TEST_P(Driver, ResultsDoNotDependOnThreadCount) {
   check_thread_counts<double>();
 }
 
+// Large outputs are written with streaming stores, small ones with normal stores: same values.
+template <class T>
+void check_streaming_matches_normal_stores() {
+  const std::size_t n = 1000003, piece = 50000;  // 36 MB of output in one call, 1.8 MB per piece
+  const auto phi = random_rotation_vectors<T>(n, pi_ld, 26);
+  rot3_batch<T> whole(n), pieces(n);
+  so3_exp(phi, whole);
+  for (std::size_t first = 0; first < n; first += piece) {
+    const std::size_t m = std::min(piece, n - first);
+    so3_exp(const_vec3_view<T>(phi.view()).subview(first, m), pieces.view().subview(first, m));
+  }
+  EXPECT_TRUE(bit_identical(whole, pieces));
+}
+TEST_P(Driver, StreamingStoresGiveTheSameResult) {
+  check_streaming_matches_normal_stores<float>();
+  check_streaming_matches_normal_stores<double>();
+}
+
 // An element's result does not depend on where it sits: in a full register, in the tail, in a
 // batch of one.
 template <class T>

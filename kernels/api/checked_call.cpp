@@ -10,6 +10,8 @@ namespace rigidbatch::detail {
 namespace {
 
 constexpr std::size_t max_planes = 64;
+// Output size above which stores bypass the caches: twice this machine class's L2 per core.
+constexpr std::size_t streaming_threshold_bytes = std::size_t(8) << 20;
 
 [[noreturn]] void fail(const char* function, const std::string& what) {
   throw rigidbatch::error(std::string("rigidbatch::") + function + ": " + what);
@@ -119,8 +121,13 @@ void checked_call(const char* function, kernel_fn<T> kernel_table<T>::*entry,
       out_strides[n_out] = a.strides ? a.strides[k] : 1;
       strided_out |= out_strides[n_out] != 1;
     }
+  // Streaming stores pay off once the output is well beyond the caches: the lines they skip
+  // reading would be evicted unused anyway.
+  bool stream = !strided_out && n * n_out * sizeof(T) >= streaming_threshold_bytes;
+  for (std::size_t k = 0; k < n_out && stream; ++k)
+    stream = reinterpret_cast<std::uintptr_t>(out_planes[k]) % 64 == 0;
   const batch_args<T> args{in_planes, strided_in ? in_strides : nullptr, uniform, out_planes,
-                           strided_out ? out_strides : nullptr};
+                           strided_out ? out_strides : nullptr, stream};
   run_parallel(fn, args, n_in, n_out, n);
 }
 

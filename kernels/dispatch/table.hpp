@@ -9,6 +9,8 @@ namespace rigidbatch::detail {
 // fast path. Strides other than 1 are array-of-structs layouts: interleaved xyz (stride 3),
 // 16-byte points (4), arrays of Eigen matrices (9, 16, ...). uniform: scalars shared by every
 // element (null when the operation has none).
+// stream: write outputs with non-temporal stores (only set for large calls whose output planes
+// are contiguous and 64-byte aligned).
 template <class T>
 struct batch_args {
   const T* const* in;
@@ -16,6 +18,7 @@ struct batch_args {
   const T* uniform;
   T* const* out;
   const std::size_t* out_stride;
+  bool stream = false;
 };
 
 template <class T>

@@ -21,21 +21,19 @@
 
 #include "dispatch/table.hpp"
 #include "simd/math.hpp"
+#include "simd/stream_store.hpp"
 
 namespace rigidbatch::detail {
 
 template <std::size_t N>
 constexpr std::size_t at_least_one = N == 0 ? 1 : N;
 
-template <class Op, class T, class Arch>
-void run_contiguous(const T* const* in, const T* uniform, T* const* out, std::size_t n) {
+// Whole registers: elements [0, n - n % W).
+template <bool Stream, class Op, class T, class Arch>
+std::size_t run_blocks(const T* const* in, const xsimd::batch<T, Arch>* u, T* const* out, std::size_t n) {
   using B = xsimd::batch<T, Arch>;
   constexpr std::size_t W = B::size;
-  constexpr std::size_t NI = Op::inputs, NO = Op::outputs, NU = Op::uniforms;
-
-  B u[at_least_one<NU>];
-  for (std::size_t k = 0; k < NU; ++k) u[k] = B(uniform[k]);
-
+  constexpr std::size_t NI = Op::inputs, NO = Op::outputs;
   // Local copies of the plane pointers: the compiler cannot prove the stores leave in[] and out[]
   // unchanged, and would reload every pointer on every block.
   const T* src[at_least_one<NI>];
@@ -50,7 +48,32 @@ void run_contiguous(const T* const* in, const T* uniform, T* const* out, std::si
     B y[at_least_one<NO>];
     RB_UNROLL for (std::size_t k = 0; k < NI; ++k) x[k] = B::load_unaligned(src[k] + i);
     Op::apply(x, u, y);
-    RB_UNROLL for (std::size_t k = 0; k < NO; ++k) y[k].store_unaligned(dst[k] + i);
+    if constexpr (Stream) {
+      RB_UNROLL for (std::size_t k = 0; k < NO; ++k) store_stream(y[k], dst[k] + i);
+    } else {
+      RB_UNROLL for (std::size_t k = 0; k < NO; ++k) y[k].store_unaligned(dst[k] + i);
+    }
+  }
+  return i;
+}
+
+// stream: output planes are register-aligned and large; see simd/stream_store.hpp.
+template <class Op, class T, class Arch>
+void run_contiguous(const T* const* in, const T* uniform, T* const* out, std::size_t n,
+                    bool stream = false) {
+  using B = xsimd::batch<T, Arch>;
+  constexpr std::size_t W = B::size;
+  constexpr std::size_t NI = Op::inputs, NO = Op::outputs, NU = Op::uniforms;
+
+  B u[at_least_one<NU>];
+  for (std::size_t k = 0; k < NU; ++k) u[k] = B(uniform[k]);
+
+  std::size_t i;
+  if (stream) {
+    i = run_blocks<true, Op, T, Arch>(in, u, out, n);
+    stream_fence<Arch>();
+  } else {
+    i = run_blocks<false, Op, T, Arch>(in, u, out, n);
   }
   if (i == n) return;
 
@@ -60,13 +83,13 @@ void run_contiguous(const T* const* in, const T* uniform, T* const* out, std::si
   alignas(64) T buf[W];
   for (std::size_t k = 0; k < NI; ++k) {
     std::memset(buf, 0, sizeof buf);
-    std::memcpy(buf, src[k] + i, rest * sizeof(T));
+    std::memcpy(buf, in[k] + i, rest * sizeof(T));
     x[k] = B::load_aligned(buf);
   }
   Op::apply(x, u, y);
   for (std::size_t k = 0; k < NO; ++k) {
     y[k].store_aligned(buf);
-    std::memcpy(dst[k] + i, buf, rest * sizeof(T));
+    std::memcpy(out[k] + i, buf, rest * sizeof(T));
   }
 }
 
@@ -119,7 +142,7 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
 template <class Op, class T, class Arch>
 void run_batch(const batch_args<T>& a, std::size_t n) {
   if (!a.in_stride && !a.out_stride)
-    run_contiguous<Op, T, Arch>(a.in, a.uniform, a.out, n);
+    run_contiguous<Op, T, Arch>(a.in, a.uniform, a.out, n, a.stream);
   else
     run_staged<Op, T, Arch>(a, n);
 }
