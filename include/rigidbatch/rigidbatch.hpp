@@ -1,6 +1,9 @@
 #pragma once
 // Everything rigidbatch offers, in one include.
+#include "rigidbatch/adjoint.hpp"
 #include "rigidbatch/dispatch.hpp"
 #include "rigidbatch/error.hpp"
+#include "rigidbatch/pose_layout.hpp"
+#include "rigidbatch/se3.hpp"
 #include "rigidbatch/so3.hpp"
 #include "rigidbatch/soa.hpp"

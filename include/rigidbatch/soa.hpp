@@ -128,5 +128,12 @@ template <class T> using pose_batch = soa_batch<T, 12>;
 template <class T> using twist_view = soa_view<T, 6>;
 template <class T> using const_twist_view = soa_view<const T, 6>;
 template <class T> using twist_batch = soa_batch<T, 6>;
+template <class T> using wrench_view = soa_view<T, 6>;
+template <class T> using const_wrench_view = soa_view<const T, 6>;
+template <class T> using wrench_batch = soa_batch<T, 6>;
+// The 6x6 adjoint of a pose, row-major: entry (i, j) is plane 6 i + j.
+template <class T> using adjoint_view = soa_view<T, 36>;
+template <class T> using const_adjoint_view = soa_view<const T, 36>;
+template <class T> using adjoint_batch = soa_batch<T, 36>;
 
 }  // namespace rigidbatch

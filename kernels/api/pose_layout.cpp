@@ -1,0 +1,137 @@
+// Pose layout conversions. matrix4 and KITTI are plain loops in baseline code: each element is a
+// fixed permutation of 12 scalars, so they are bound by memory traffic, not arithmetic (see the
+// se3_layout benchmark rows); (translation, quaternion) goes through register kernels.
+#include "rigidbatch/pose_layout.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+
+#include "api/checked_call.hpp"
+#include "driver/parallel.hpp"
+#include "rigidbatch/error.hpp"
+
+namespace rigidbatch {
+namespace {
+using detail::checked_call;
+using detail::in;
+using detail::kernel_table;
+using detail::out;
+
+// The checks of every entry point, for the pose view plus one array of `per_pose` scalars per pose.
+template <class T, class View>
+void check_array(const char* function, const char* array_name, const T* array, std::size_t per_pose,
+                 const char* view_name, const View& g) {
+  using S = std::remove_const_t<typename View::scalar>;
+  // A const pose view is the input (the array is written), a mutable one the output.
+  if constexpr (std::is_const_v<typename View::scalar>)
+    detail::check_arguments<S>(function, {in(view_name, g)}, {});
+  else
+    detail::check_arguments<S>(function, {}, {out(view_name, g)});
+  const std::size_t n = g.size;
+  if (n == 0) return;
+  const std::string f = std::string("rigidbatch::") + function + ": ";
+  if (!array) throw error(f + "'" + array_name + "' is null (size " + std::to_string(n) + ")");
+  const auto a = reinterpret_cast<std::uintptr_t>(array);
+  const std::uintptr_t a_bytes = n * per_pose * sizeof(S);
+  for (std::size_t k = 0; k < 12; ++k) {
+    const auto p = reinterpret_cast<std::uintptr_t>(g.plane[k]);
+    if (a < p + n * sizeof(S) && p < a + a_bytes)
+      throw error(f + "'" + array_name + "' (" + std::to_string(n) + " poses of " + std::to_string(per_pose) +
+                  " scalars) overlaps plane " + std::to_string(k) + " of '" + view_name + "'");
+  }
+}
+
+// body(first, count) over the batch, on threads for large batches, in the driver's fixed chunks.
+template <class Body>
+void for_chunks(std::size_t n, Body body) {
+  const int threads = detail::threads_for(n);
+  if (threads <= 1) {
+    body(std::size_t(0), n);
+    return;
+  }
+  const std::size_t chunk = detail::parallel_chunk;
+  const auto chunks = static_cast<std::int64_t>((n + chunk - 1) / chunk);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const std::size_t first = static_cast<std::size_t>(c) * chunk;
+    body(first, std::min(chunk, n - first));
+  }
+}
+
+// Element (i, k) of the pose is matrix entry (row k / 3, column k % 3) for k < 9, (k - 9, 3) after.
+constexpr std::size_t row_of(std::size_t k) { return k < 9 ? k / 3 : k - 9; }
+constexpr std::size_t col_of(std::size_t k) { return k < 9 ? k % 3 : 3; }
+
+template <class T>
+void from_matrix4(const T* m, pose_view<T> g) {
+  check_array("pose_from_matrix4", "m", m, 16, "g", g);
+  for_chunks(g.size, [&](std::size_t first, std::size_t count) {
+    for (std::size_t i = first; i < first + count; ++i)
+      for (std::size_t k = 0; k < 12; ++k) g.plane[k][i] = m[16 * i + 4 * col_of(k) + row_of(k)];
+  });
+}
+template <class T>
+void to_matrix4(const_pose_view<T> g, T* m) {
+  check_array("pose_to_matrix4", "m", m, 16, "g", g);
+  for_chunks(g.size, [&](std::size_t first, std::size_t count) {
+    for (std::size_t i = first; i < first + count; ++i) {
+      T* e = m + 16 * i;
+      for (std::size_t k = 0; k < 12; ++k) e[4 * col_of(k) + row_of(k)] = g.plane[k][i];
+      e[3] = e[7] = e[11] = T(0);
+      e[15] = T(1);
+    }
+  });
+}
+template <class T>
+void from_kitti(const T* rows, pose_view<T> g) {
+  check_array("pose_from_kitti", "rows", rows, 12, "g", g);
+  for_chunks(g.size, [&](std::size_t first, std::size_t count) {
+    for (std::size_t i = first; i < first + count; ++i)
+      for (std::size_t k = 0; k < 12; ++k) g.plane[k][i] = rows[12 * i + 4 * row_of(k) + col_of(k)];
+  });
+}
+template <class T>
+void to_kitti(const_pose_view<T> g, T* rows) {
+  check_array("pose_to_kitti", "rows", rows, 12, "g", g);
+  for_chunks(g.size, [&](std::size_t first, std::size_t count) {
+    for (std::size_t i = first; i < first + count; ++i)
+      for (std::size_t k = 0; k < 12; ++k) rows[12 * i + 4 * row_of(k) + col_of(k)] = g.plane[k][i];
+  });
+}
+
+template <class T>
+void from_tq(const_vec3_view<T> t, const_quat_view<T> q, pose_view<T> g) {
+  checked_call<T>("pose_from_translation_quat", &kernel_table<T>::pose_from_translation_quat,
+                  {in("t", t), in("q", q)}, {out("g", g)});
+}
+template <class T>
+void to_tq(const_pose_view<T> g, vec3_view<T> t, quat_view<T> q) {
+  checked_call<T>("pose_to_translation_quat", &kernel_table<T>::pose_to_translation_quat, {in("g", g)},
+                  {out("t", t), out("q", q)});
+}
+}  // namespace
+
+void pose_from_matrix4(const float* m, pose_view<float> g) { from_matrix4(m, g); }
+void pose_from_matrix4(const double* m, pose_view<double> g) { from_matrix4(m, g); }
+void pose_to_matrix4(const_pose_view<float> g, float* m) { to_matrix4(g, m); }
+void pose_to_matrix4(const_pose_view<double> g, double* m) { to_matrix4(g, m); }
+void pose_from_kitti(const float* rows, pose_view<float> g) { from_kitti(rows, g); }
+void pose_from_kitti(const double* rows, pose_view<double> g) { from_kitti(rows, g); }
+void pose_to_kitti(const_pose_view<float> g, float* rows) { to_kitti(g, rows); }
+void pose_to_kitti(const_pose_view<double> g, double* rows) { to_kitti(g, rows); }
+void pose_from_translation_quat(const_vec3_view<float> t, const_quat_view<float> q, pose_view<float> g) {
+  from_tq(t, q, g);
+}
+void pose_from_translation_quat(const_vec3_view<double> t, const_quat_view<double> q, pose_view<double> g) {
+  from_tq(t, q, g);
+}
+void pose_to_translation_quat(const_pose_view<float> g, vec3_view<float> t, quat_view<float> q) { to_tq(g, t, q); }
+void pose_to_translation_quat(const_pose_view<double> g, vec3_view<double> t, quat_view<double> q) {
+  to_tq(g, t, q);
+}
+
+}  // namespace rigidbatch
