@@ -26,8 +26,12 @@ foreach(FAMILY IN LISTS RIGIDBATCH_FAMILIES)
     configure_file(isa/family_isa.cpp.in ${tu} @ONLY)
     # ISA objects are always optimised: at -O0 xsimd leaves dozens of plain inline helpers as weak
     # symbols shared between ISA objects (the ODR hazard in DESIGN.md). Never LTO.
-    set_source_files_properties(${tu} PROPERTIES
-      COMPILE_OPTIONS "${RIGIDBATCH_FLAGS_${ISA}};-O2;-fno-lto")
+    set(isa_options ${RIGIDBATCH_FLAGS_${ISA}} -O2 -fno-lto)
+    if(RIGIDBATCH_SANITIZE)
+      # Sanitizer instrumentation makes GCC 12 see xsimd's rem_pio2 arrays as maybe-uninitialized.
+      list(APPEND isa_options -Wno-maybe-uninitialized)
+    endif()
+    set_source_files_properties(${tu} PROPERTIES COMPILE_OPTIONS "${isa_options}")
     list(APPEND isa_sources ${tu})
   endforeach()
 endforeach()

@@ -40,8 +40,9 @@ void check_exp(const std::string& isa) {
     const ld theta_scale = relative_to_norm(element(far, i));
     for (std::size_t k = 0; k < 9; ++k) worst = std::max(worst, std::fabs(R_far(i, k) - want[k]) / theta_scale);
   }
+  log_accuracy<T>("theta-up-to-10pi", worst);
   EXPECT_LE(worst, bound<T>) << "theta up to 10 pi";
-  expect_matches_reference<T, 9>("edge cases", to_batch<T>(edge_rotation_vectors()), exp_kernel, exp_ref,
+  expect_matches_reference<T, 9>("edge-cases", to_batch<T>(edge_rotation_vectors()), exp_kernel, exp_ref,
                                  unit_scale{}, bound<T>);
   expect_nonfinite_isolated<T, 9>(random_rotation_vectors<T>(200, pi_ld, 3), exp_kernel, exp_ref,
                                   unit_scale{}, bound<T>, poison_spread::whole_output);
@@ -90,12 +91,14 @@ void check_log(const std::string& isa) {
     vec3_batch<T> phi(n);
     so3_log(R, phi);
     const worst_case w = compare_log(R, phi);
+    log_accuracy<T>("size-" + std::to_string(n), w.error);
     EXPECT_LE(w.error, bound<T>) << "size " << n << ": " << w.describe();
   }
   const auto edges = to_batch<T>(edge_rotations());
   vec3_batch<T> phi(edges.size());
   so3_log(edges, phi);
   const worst_case w = compare_log(edges, phi);
+  log_accuracy<T>("edge-cases", w.error);
   EXPECT_LE(w.error, bound<T>) << "edge cases: " << w.describe();
   for (std::size_t i = 0; i < phi.size(); ++i)
     EXPECT_LE(vec3_of(element(phi, i)).norm(), pi_ld * (1 + 2 * bound<T>)) << "theta > pi at " << i;

@@ -73,7 +73,7 @@ void register_op(const soa_op<T, KI, KO>& op) {
         benchmark::ClobberMemory();
       }
       detail::set_counters(state, n, bytes);
-    })->Unit(benchmark::kNanosecond)->UseRealTime();
+    })->Unit(benchmark::kNanosecond);
     if (op.eigen) {
       benchmark::RegisterBenchmark((op.name + "/eigen/-" + tail).c_str(), [op, n, bytes](benchmark::State& state) {
         auto& f = detail::fixture_for(op, n);
@@ -86,7 +86,7 @@ void register_op(const soa_op<T, KI, KO>& op) {
           benchmark::ClobberMemory();
         }
         detail::set_counters(state, n, bytes);
-      })->Unit(benchmark::kNanosecond)->UseRealTime();
+      })->Unit(benchmark::kNanosecond);
     }
     for (const std::string& isa : compiled_isas()) {
       benchmark::RegisterBenchmark((op.name + "/rigidbatch/" + isa + tail).c_str(),
@@ -100,7 +100,7 @@ void register_op(const soa_op<T, KI, KO>& op) {
           benchmark::ClobberMemory();
         }
         detail::set_counters(state, n, bytes);
-      })->Unit(benchmark::kNanosecond)->UseRealTime();
+      })->Unit(benchmark::kNanosecond);
     }
   }
 }

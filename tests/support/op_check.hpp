@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -39,10 +41,25 @@ worst_case run_and_compare(const soa_batch<T, KI>& in, Kernel kernel, Ref ref, S
   return compare(in, out, ref, scale);
 }
 
+// With RIGIDBATCH_ACCURACY_LOG=<file> set, every comparison appends "<test> <type> <what> <error>"
+// to the file: the measured errors the README quotes come from there.
+template <class T>
+void log_accuracy(const std::string& what, ld error) {
+  const char* path = std::getenv("RIGIDBATCH_ACCURACY_LOG");
+  if (!path || !*path) return;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  if (FILE* f = std::fopen(path, "a")) {
+    std::fprintf(f, "%s.%s %s %s %.3Lg\n", info->test_suite_name(), info->name(),
+                 sizeof(T) == 4 ? "f32" : "f64", what.c_str(), error);
+    std::fclose(f);
+  }
+}
+
 template <class T, std::size_t KO, std::size_t KI, class Kernel, class Ref, class Scale>
 void expect_matches_reference(const std::string& what, const soa_batch<T, KI>& in, Kernel kernel,
                               Ref ref, Scale scale, ld bound) {
   const worst_case w = run_and_compare<T, KO>(in, kernel, ref, scale);
+  log_accuracy<T>(what, w.error);
   EXPECT_LE(w.error, bound) << what << " (" << in.size() << " elements): " << w.describe();
 }
 
@@ -52,7 +69,7 @@ void expect_matches_reference_at_driver_sizes(const std::string& isa, const soa_
                                               Kernel kernel, Ref ref, Scale scale, ld bound) {
   for (std::size_t n : driver_sizes<T>(isa)) {
     ASSERT_LE(n, in.size());
-    expect_matches_reference<T, KO>("size " + std::to_string(n), prefix(in, n), kernel, ref,
+    expect_matches_reference<T, KO>("size-" + std::to_string(n), prefix(in, n), kernel, ref,
                                     scale, bound);
   }
 }

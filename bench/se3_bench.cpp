@@ -1,0 +1,294 @@
+// SE(3) rows: exp, log, compose, inverse, relative, interpolate, point transforms and adjoints,
+// beside the scalar reference and, where Eigen has the operation, the Isometry3 loop a user would
+// write (AoS std::vector<Eigen::Isometry3>, Matrix3X clouds).
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "rigidbatch/adjoint.hpp"
+#include "rigidbatch/reference/se3.hpp"
+#include "rigidbatch/se3.hpp"
+#include "support/harness.hpp"
+#include "support/inputs.hpp"
+#include "support/registry.hpp"
+
+namespace rigidbatch::bench {
+namespace {
+
+template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
+template <class T> using V6 = Eigen::Matrix<T, 6, 1>;
+template <class T> using Iso = Eigen::Transform<T, 3, Eigen::Isometry>;
+template <class T> using Pose = reference::Pose<T>;
+
+template <class T, std::size_t K>
+Pose<T> pose_at(const soa_batch<T, K>& b, std::size_t i, std::size_t first = 0) {
+  return {mat3_at(b, i, first), vec3_at(b, i, first + 9)};
+}
+template <class T, std::size_t K>
+Iso<T> iso_at(const soa_batch<T, K>& b, std::size_t i, std::size_t first = 0) {
+  Iso<T> g = Iso<T>::Identity();
+  g.linear() = mat3_at(b, i, first);
+  g.translation() = vec3_at(b, i, first + 9);
+  return g;
+}
+template <class T, std::size_t K>
+V6<T> vec6_at(const soa_batch<T, K>& b, std::size_t i, std::size_t first = 0) {
+  V6<T> x;
+  for (int k = 0; k < 6; ++k) x(k) = b(i, first + k);
+  return x;
+}
+template <class T, std::size_t K>
+void put_pose(soa_batch<T, K>& b, std::size_t i, const Pose<T>& g) {
+  for (int k = 0; k < 9; ++k) b(i, k) = g.R(k / 3, k % 3);
+  for (int k = 0; k < 3; ++k) b(i, 9 + k) = g.p(k);
+}
+template <class T, std::size_t K>
+void put_iso(soa_batch<T, K>& b, std::size_t i, const Iso<T>& g) {
+  put_pose(b, i, Pose<T>{g.linear(), g.translation()});
+}
+template <class T, std::size_t K>
+void put_vec6(soa_batch<T, K>& b, std::size_t i, const V6<T>& x) {
+  for (int k = 0; k < 6; ++k) b(i, k) = x(k);
+}
+
+template <class T>
+soa_batch<T, 12> random_poses(std::size_t n, std::uint64_t seed) {
+  return join(random_rotations<T>(n, seed), random_points<T>(n, seed + 1));
+}
+template <class T>
+soa_batch<T, 6> random_twists(std::size_t n, std::uint64_t seed) {
+  return join(random_points<T>(n, seed + 1), random_rotation_vectors<T>(n, seed));
+}
+
+// A loop over AoS inputs, as a user holding std::vector<Eigen::Isometry3> would write it.
+template <class T, std::size_t KO, class In, class Out, class Step, class Export>
+peer_loop<T, KO> aos_loop(std::vector<In> in, Step step, Export to_soa) {
+  auto data = std::make_shared<std::pair<std::vector<In>, std::vector<Out>>>(std::move(in), std::vector<Out>());
+  data->second.resize(data->first.size());
+  return {[data, step] {
+            const In* x = data->first.data();
+            Out* y = data->second.data();
+            for (std::size_t i = 0, n = data->first.size(); i < n; ++i) y[i] = step(x[i]);
+          },
+          [data, to_soa](soa_batch<T, KO>& out) {
+            for (std::size_t i = 0; i < data->second.size(); ++i) to_soa(out, i, data->second[i]);
+          }};
+}
+
+template <class T, std::size_t KI, std::size_t KO, class Ref>
+void per_element_reference(soa_op<T, KI, KO>& op, Ref ref) {
+  op.reference = [ref](const auto& in, auto& out) {
+    for (std::size_t i = 0; i < in.size(); ++i) ref(in, out, i);
+  };
+}
+
+template <class T>
+void register_group_ops() {
+  soa_op<T, 6, 12> exp;
+  exp.name = "se3_exp";
+  exp.make_input = [](std::size_t n, std::uint64_t s) { return random_twists<T>(n, s); };
+  exp.rigidbatch = [](const auto& in, auto& out) { se3_exp(in, out); };
+  per_element_reference(exp, [](const auto& in, auto& out, std::size_t i) {
+    put_pose(out, i, reference::se3_exp<T>(vec6_at(in, i)));
+  });
+  register_op(exp);
+
+  soa_op<T, 12, 6> log;
+  log.name = "se3_log";
+  log.make_input = [](std::size_t n, std::uint64_t s) { return random_poses<T>(n, s); };
+  log.rigidbatch = [](const auto& in, auto& out) { se3_log(in, out); };
+  per_element_reference(log, [](const auto& in, auto& out, std::size_t i) {
+    put_vec6(out, i, reference::se3_log<T>(pose_at(in, i)));
+  });
+  register_op(log);
+
+  auto two_poses = [](std::size_t n, std::uint64_t s) { return join(random_poses<T>(n, s), random_poses<T>(n, s + 7)); };
+  auto iso_pairs = [](const soa_batch<T, 24>& in) {
+    std::vector<std::pair<Iso<T>, Iso<T>>> v(in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) v[i] = {iso_at(in, i), iso_at(in, i, 12)};
+    return v;
+  };
+  auto store_iso = [](auto& out, std::size_t i, const Iso<T>& g) { put_iso(out, i, g); };
+
+  soa_op<T, 24, 12> compose;
+  compose.name = "se3_compose";
+  compose.make_input = two_poses;
+  compose.rigidbatch = [](const auto& in, auto& out) { se3_compose(planes<12>(in, 0), planes<12>(in, 12), out); };
+  per_element_reference(compose, [](const auto& in, auto& out, std::size_t i) {
+    put_pose(out, i, reference::se3_compose<T>(pose_at(in, i), pose_at(in, i, 12)));
+  });
+  compose.eigen = [=](const auto& in) {
+    return aos_loop<T, 12, std::pair<Iso<T>, Iso<T>>, Iso<T>>(
+        iso_pairs(in), [](const std::pair<Iso<T>, Iso<T>>& x) { return Iso<T>(x.first * x.second); }, store_iso);
+  };
+  register_op(compose);
+
+  soa_op<T, 24, 12> relative;
+  relative.name = "se3_relative";
+  relative.make_input = two_poses;
+  relative.rigidbatch = [](const auto& in, auto& out) { se3_relative(planes<12>(in, 0), planes<12>(in, 12), out); };
+  per_element_reference(relative, [](const auto& in, auto& out, std::size_t i) {
+    put_pose(out, i, reference::se3_relative<T>(pose_at(in, i), pose_at(in, i, 12)));
+  });
+  relative.eigen = [=](const auto& in) {
+    return aos_loop<T, 12, std::pair<Iso<T>, Iso<T>>, Iso<T>>(
+        iso_pairs(in),
+        [](const std::pair<Iso<T>, Iso<T>>& x) { return Iso<T>(x.first.inverse(Eigen::Isometry) * x.second); },
+        store_iso);
+  };
+  register_op(relative);
+
+  soa_op<T, 12, 12> inverse;
+  inverse.name = "se3_inverse";
+  inverse.make_input = [](std::size_t n, std::uint64_t s) { return random_poses<T>(n, s); };
+  inverse.rigidbatch = [](const auto& in, auto& out) { se3_inverse(in, out); };
+  per_element_reference(inverse, [](const auto& in, auto& out, std::size_t i) {
+    put_pose(out, i, reference::se3_inverse<T>(pose_at(in, i)));
+  });
+  inverse.eigen = [=](const auto& in) {
+    std::vector<Iso<T>> v(in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) v[i] = iso_at(in, i);
+    return aos_loop<T, 12, Iso<T>, Iso<T>>(
+        std::move(v), [](const Iso<T>& g) { return Iso<T>(g.inverse(Eigen::Isometry)); }, store_iso);
+  };
+  register_op(inverse);
+
+  // Per-element t in [0, 1], as when resampling a pose stream.
+  soa_op<T, 25, 12> interp;
+  interp.name = "se3_interpolate";
+  interp.make_input = [=](std::size_t n, std::uint64_t s) {
+    soa_batch<T, 1> t(n);
+    const auto u = random_points<T>(n, s + 9, 0.5);
+    for (std::size_t i = 0; i < n; ++i) t(i, 0) = u(i, 0) + T(0.5);
+    return join(two_poses(n, s), t);
+  };
+  interp.rigidbatch = [](const auto& in, auto& out) {
+    se3_interpolate(planes<12>(in, 0), planes<12>(in, 12), in.plane(24), out);
+  };
+  per_element_reference(interp, [](const auto& in, auto& out, std::size_t i) {
+    put_pose(out, i, reference::se3_interpolate<T>(pose_at(in, i), pose_at(in, i, 12), in(i, 24)));
+  });
+  register_op(interp);
+}
+
+template <class T>
+void register_point_ops() {
+  soa_op<T, 15, 3> each;
+  each.name = "se3_transform_points";
+  each.make_input = [](std::size_t n, std::uint64_t s) { return join(random_poses<T>(n, s), random_points<T>(n, s + 3)); };
+  each.rigidbatch = [](const auto& in, auto& out) { se3_transform_points(planes<12>(in, 0), planes<3>(in, 12), out); };
+  per_element_reference(each, [](const auto& in, auto& out, std::size_t i) {
+    put_vec3(out, i, reference::se3_transform_point<T>(pose_at(in, i), vec3_at(in, i, 12)));
+  });
+  each.eigen = [](const auto& in) {
+    std::vector<std::pair<Iso<T>, V3<T>>> v(in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) v[i] = {iso_at(in, i), vec3_at(in, i, 12)};
+    return aos_loop<T, 3, std::pair<Iso<T>, V3<T>>, V3<T>>(
+        std::move(v), [](const std::pair<Iso<T>, V3<T>>& x) { return V3<T>(x.first * x.second); },
+        [](auto& out, std::size_t i, const V3<T>& q) { put_vec3(out, i, q); });
+  };
+  register_op(each);
+
+  // One pose for a whole SoA cloud; the Eigen way is Isometry3 times a Matrix3X.
+  static const Pose<T> g0{reference::so3_exp<T>(V3<T>(T(0.3), T(-1.2), T(0.7))), V3<T>(T(1.5), T(-2), T(0.25))};
+  static T g0_flat[12];
+  for (int k = 0; k < 9; ++k) g0_flat[k] = g0.R(k / 3, k % 3);
+  for (int k = 0; k < 3; ++k) g0_flat[9 + k] = g0.p(k);
+  soa_op<T, 3, 3> one;
+  one.name = "se3_transform_points_one";
+  one.make_input = [](std::size_t n, std::uint64_t s) { return random_points<T>(n, s); };
+  one.rigidbatch = [](const auto& in, auto& out) { se3_transform_points(g0_flat, in, out); };
+  per_element_reference(one, [](const auto& in, auto& out, std::size_t i) {
+    put_vec3(out, i, reference::se3_transform_point<T>(g0, vec3_at(in, i)));
+  });
+  one.eigen = [](const auto& in) {
+    using Cloud = Eigen::Matrix<T, 3, Eigen::Dynamic>;
+    auto data = std::make_shared<std::pair<Cloud, Cloud>>(Cloud(3, in.size()), Cloud(3, in.size()));
+    for (std::size_t i = 0; i < in.size(); ++i) data->first.col(i) = vec3_at(in, i);
+    Iso<T> g = Iso<T>::Identity();
+    g.linear() = g0.R;
+    g.translation() = g0.p;
+    return peer_loop<T, 3>{[data, g] { data->second.noalias() = g * data->first; },
+                           [data](soa_batch<T, 3>& out) {
+                             for (Eigen::Index i = 0; i < data->second.cols(); ++i)
+                               put_vec3(out, i, V3<T>(data->second.col(i)));
+                           }};
+  };
+  register_op(one);
+}
+
+template <class T>
+void register_adjoint_ops() {
+  auto pose_twist = [](std::size_t n, std::uint64_t s) { return join(random_poses<T>(n, s), random_twists<T>(n, s + 5)); };
+  // The Eigen way without a Lie library: form the 6x6 matrix and multiply.
+  auto eigen_adjoint = [](const Iso<T>& g) {
+    Eigen::Matrix<T, 6, 6> A = Eigen::Matrix<T, 6, 6>::Zero();
+    A.template block<3, 3>(0, 0) = g.linear();
+    A.template block<3, 3>(0, 3) = reference::hat<T>(g.translation()) * g.linear();
+    A.template block<3, 3>(3, 3) = g.linear();
+    return A;
+  };
+  auto eigen_apply = [=](auto transform) {
+    return [=](const soa_batch<T, 18>& in) {
+      std::vector<std::pair<Iso<T>, V6<T>>> v(in.size());
+      for (std::size_t i = 0; i < in.size(); ++i) v[i] = {iso_at(in, i), vec6_at(in, i, 12)};
+      return aos_loop<T, 6, std::pair<Iso<T>, V6<T>>, V6<T>>(
+          std::move(v), [=](const std::pair<Iso<T>, V6<T>>& x) { return V6<T>(transform(eigen_adjoint(x.first)) * x.second); },
+          [](auto& out, std::size_t i, const V6<T>& y) { put_vec6(out, i, y); });
+    };
+  };
+
+  soa_op<T, 12, 36> adj;
+  adj.name = "se3_adjoint";
+  adj.make_input = [](std::size_t n, std::uint64_t s) { return random_poses<T>(n, s); };
+  adj.rigidbatch = [](const auto& in, auto& out) { se3_adjoint(in, out); };
+  per_element_reference(adj, [](const auto& in, auto& out, std::size_t i) {
+    const auto A = reference::se3_adjoint<T>(pose_at(in, i));
+    for (int k = 0; k < 36; ++k) out(i, k) = A(k / 6, k % 6);
+  });
+  register_op(adj);
+
+  soa_op<T, 18, 6> apply;
+  apply.name = "se3_adjoint_apply";
+  apply.make_input = pose_twist;
+  apply.rigidbatch = [](const auto& in, auto& out) { se3_adjoint_apply(planes<12>(in, 0), planes<6>(in, 12), out); };
+  per_element_reference(apply, [](const auto& in, auto& out, std::size_t i) {
+    put_vec6(out, i, reference::se3_adjoint_apply<T>(pose_at(in, i), vec6_at(in, i, 12)));
+  });
+  apply.eigen = eigen_apply([](const auto& A) { return A; });
+  register_op(apply);
+
+  soa_op<T, 18, 6> inv;
+  inv.name = "se3_adjoint_inverse_apply";
+  inv.make_input = pose_twist;
+  inv.rigidbatch = [](const auto& in, auto& out) {
+    se3_adjoint_inverse_apply(planes<12>(in, 0), planes<6>(in, 12), out);
+  };
+  per_element_reference(inv, [](const auto& in, auto& out, std::size_t i) {
+    put_vec6(out, i, reference::se3_adjoint_inverse_apply<T>(pose_at(in, i), vec6_at(in, i, 12)));
+  });
+  register_op(inv);
+
+  soa_op<T, 18, 6> co;
+  co.name = "se3_coadjoint_apply";
+  co.make_input = pose_twist;
+  co.rigidbatch = [](const auto& in, auto& out) { se3_coadjoint_apply(planes<12>(in, 0), planes<6>(in, 12), out); };
+  per_element_reference(co, [](const auto& in, auto& out, std::size_t i) {
+    put_vec6(out, i, reference::se3_coadjoint_apply<T>(pose_at(in, i), vec6_at(in, i, 12)));
+  });
+  co.eigen = eigen_apply([](const auto& A) { return A.transpose(); });
+  register_op(co);
+}
+
+}  // namespace
+
+RIGIDBATCH_BENCHMARKS(se3) {
+  register_group_ops<float>();
+  register_group_ops<double>();
+  register_point_ops<float>();
+  register_point_ops<double>();
+  register_adjoint_ops<float>();
+  register_adjoint_ops<double>();
+}
+
+}  // namespace rigidbatch::bench
