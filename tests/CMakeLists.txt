@@ -27,3 +27,8 @@ add_test(NAME objects.isa_weak_symbols_are_private
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/objects/isa_weak_symbols_are_private.sh ${RIGIDBATCH_NM}
           $<TARGET_OBJECTS:rigidbatch>
   COMMAND_EXPAND_LISTS)
+
+# The benchmark regression tool.
+add_test(NAME tools.compare_flags_regressions
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_flags_regressions.sh
+          ${PROJECT_SOURCE_DIR}/bench/compare.py)
