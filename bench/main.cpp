@@ -28,5 +28,5 @@ int main(int argc, char** argv) {
   rigidbatch::bench::summary_reporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
-  return 0;
+  return reporter.failures() ? 1 : 0;
 }

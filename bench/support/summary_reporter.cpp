@@ -19,6 +19,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 void summary_reporter::ReportRuns(const std::vector<Run>& runs) {
   ConsoleReporter::ReportRuns(runs);
   for (const Run& r : runs) {
+    if (r.error_occurred && r.error_message.find("does not support") == std::string::npos) ++failures_;
     if (r.error_occurred || r.run_type != Run::RT_Iteration) continue;
     const auto parts = split(r.benchmark_name(), '/');
     if (parts.size() < 5) continue;
@@ -61,6 +62,7 @@ void summary_reporter::Finalize() {
     std::printf("%-28s %-7s %-4s %8zu %10.3f %9s %9s %9s\n", r.op.c_str(), r.arch.c_str(),
                 r.type.c_str(), r.n, r.ns_per_element, ref_s, eigen_s, bw_s);
   }
+  if (failures_) std::printf("\n%d benchmark rows FAILED their result check\n", failures_);
   std::fflush(stdout);
 }
 

@@ -14,6 +14,8 @@ class summary_reporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override;
   void Finalize() override;
+  // Rows whose result check failed (rows skipped because the CPU lacks their ISA do not count).
+  int failures() const { return failures_; }
 
  private:
   struct row {
@@ -23,6 +25,7 @@ class summary_reporter : public benchmark::ConsoleReporter {
     double bytes_per_second = 0;
   };
   std::vector<row> rows_;
+  int failures_ = 0;
 };
 
 }  // namespace rigidbatch::bench
