@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rigidbatch/adjoint.hpp"
+#include "rigidbatch/pose_layout.hpp"
 #include "rigidbatch/reference/se3.hpp"
 #include "rigidbatch/se3.hpp"
 #include "support/harness.hpp"
@@ -49,6 +50,15 @@ void put_iso(soa_batch<T, K>& b, std::size_t i, const Iso<T>& g) {
 template <class T, std::size_t K>
 void put_vec6(soa_batch<T, K>& b, std::size_t i, const V6<T>& x) {
   for (int k = 0; k < 6; ++k) b(i, k) = x(k);
+}
+
+// Planes [first, first + K2) of a batch as a writable view.
+template <std::size_t K2, class T, std::size_t K>
+soa_view<T, K2> planes_of(soa_batch<T, K>& b, std::size_t first) {
+  soa_view<T, K2> v;
+  for (std::size_t k = 0; k < K2; ++k) v.plane[k] = b.plane(first + k);
+  v.size = b.size();
+  return v;
 }
 
 template <class T>
@@ -280,9 +290,48 @@ void register_adjoint_ops() {
   register_op(co);
 }
 
+// Pose <-> (translation, quaternion w x y z), both SoA; the peer is Eigen's Quaternion.
+template <class T>
+void register_quat_layouts() {
+  using Q = Eigen::Quaternion<T>;
+  soa_op<T, 7, 12> from;
+  from.name = "pose_from_translation_quat";
+  from.make_input = [](std::size_t n, std::uint64_t s) {
+    const auto R = random_rotations<T>(n, s);
+    soa_batch<T, 4> q(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Q qi(mat3_at(R, i));
+      q(i, 0) = qi.w(), q(i, 1) = qi.x(), q(i, 2) = qi.y(), q(i, 3) = qi.z();
+    }
+    return join(random_points<T>(n, s + 1), q);
+  };
+  from.rigidbatch = [](const auto& in, auto& out) { pose_from_translation_quat(planes<3>(in, 0), planes<4>(in, 3), out); };
+  per_element_reference(from, [](const auto& in, auto& out, std::size_t i) {
+    const Q q(in(i, 3), in(i, 4), in(i, 5), in(i, 6));
+    put_pose(out, i, Pose<T>{q.normalized().toRotationMatrix(), vec3_at(in, i)});
+  });
+  register_op(from);
+
+  soa_op<T, 12, 7> to;
+  to.name = "pose_to_translation_quat";
+  to.make_input = [](std::size_t n, std::uint64_t s) { return random_poses<T>(n, s); };
+  to.rigidbatch = [](const auto& in, auto& out) {
+    pose_to_translation_quat(in, planes_of<3>(out, 0), planes_of<4>(out, 3));
+  };
+  per_element_reference(to, [](const auto& in, auto& out, std::size_t i) {
+    Q q(mat3_at(in, i));
+    if (q.w() < 0) q.coeffs() = -q.coeffs();
+    const T v[7] = {in(i, 9), in(i, 10), in(i, 11), q.w(), q.x(), q.y(), q.z()};
+    for (int k = 0; k < 7; ++k) out(i, k) = v[k];
+  });
+  register_op(to);
+}
+
 }  // namespace
 
 RIGIDBATCH_BENCHMARKS(se3) {
+  register_quat_layouts<float>();
+  register_quat_layouts<double>();
   register_group_ops<float>();
   register_group_ops<double>();
   register_point_ops<float>();

@@ -66,42 +66,70 @@ void for_chunks(std::size_t n, Body body) {
 constexpr std::size_t row_of(std::size_t k) { return k < 9 ? k / 3 : k - 9; }
 constexpr std::size_t col_of(std::size_t k) { return k < 9 ? k % 3 : 3; }
 
-template <class T>
-void from_matrix4(const T* m, pose_view<T> g) {
-  check_array("pose_from_matrix4", "m", m, 16, "g", g);
-  for_chunks(g.size, [&](std::size_t first, std::size_t count) {
-    for (std::size_t i = first; i < first + count; ++i)
-      for (std::size_t k = 0; k < 12; ++k) g.plane[k][i] = m[16 * i + 4 * col_of(k) + row_of(k)];
-  });
-}
-template <class T>
-void to_matrix4(const_pose_view<T> g, T* m) {
-  check_array("pose_to_matrix4", "m", m, 16, "g", g);
-  for_chunks(g.size, [&](std::size_t first, std::size_t count) {
-    for (std::size_t i = first; i < first + count; ++i) {
-      T* e = m + 16 * i;
-      for (std::size_t k = 0; k < 12; ++k) e[4 * col_of(k) + row_of(k)] = g.plane[k][i];
-      e[3] = e[7] = e[11] = T(0);
-      e[15] = T(1);
+// Scalars per pose in the AoS array, and where pose component k sits among them.
+struct matrix4_layout {
+  static constexpr std::size_t per_pose = 16;
+  static constexpr std::size_t offset(std::size_t k) { return 4 * col_of(k) + row_of(k); }
+};
+struct kitti_layout {
+  static constexpr std::size_t per_pose = 12;
+  static constexpr std::size_t offset(std::size_t k) { return 4 * row_of(k) + col_of(k); }
+};
+
+// Blocks of poses, one plane at a time within a block: each inner loop is one strided read (or
+// write) and one contiguous write (or read) that the compiler can vectorise, and the block stays
+// in L1 across the 12 passes. Plane pointers are copied into restrict locals: stores through
+// g.plane[k] could otherwise alias the pointer array and the AoS array, forcing reloads.
+constexpr std::size_t layout_block = 256;
+
+template <class L, class T>
+void aos_to_planes(const T* __restrict m, T* const* planes, std::size_t first, std::size_t count) {
+  for (std::size_t b = first; b < first + count; b += layout_block) {
+    const std::size_t e = std::min(first + count, b + layout_block);
+    for (std::size_t k = 0; k < 12; ++k) {
+      T* __restrict dst = planes[k];
+      const T* __restrict src = m + L::offset(k);
+      for (std::size_t i = b; i < e; ++i) dst[i] = src[L::per_pose * i];
     }
-  });
+  }
 }
+template <class L, class T>
+void planes_to_aos(const T* const* planes, T* __restrict m, std::size_t first, std::size_t count) {
+  for (std::size_t b = first; b < first + count; b += layout_block) {
+    const std::size_t e = std::min(first + count, b + layout_block);
+    for (std::size_t k = 0; k < 12; ++k) {
+      const T* __restrict src = planes[k];
+      T* __restrict dst = m + L::offset(k);
+      for (std::size_t i = b; i < e; ++i) dst[L::per_pose * i] = src[i];
+    }
+    if constexpr (L::per_pose == 16)
+      for (std::size_t i = b; i < e; ++i) {
+        T* __restrict row = m + 16 * i;
+        row[3] = row[7] = row[11] = T(0);
+        row[15] = T(1);
+      }
+  }
+}
+
+template <class L, class T>
+void from_aos(const char* function, const char* name, const T* m, pose_view<T> g) {
+  check_array(function, name, m, L::per_pose, "g", g);
+  for_chunks(g.size, [&](std::size_t first, std::size_t count) { aos_to_planes<L>(m, g.plane.data(), first, count); });
+}
+template <class L, class T>
+void to_aos(const char* function, const char* name, const_pose_view<T> g, T* m) {
+  check_array(function, name, m, L::per_pose, "g", g);
+  for_chunks(g.size, [&](std::size_t first, std::size_t count) { planes_to_aos<L>(g.plane.data(), m, first, count); });
+}
+
 template <class T>
-void from_kitti(const T* rows, pose_view<T> g) {
-  check_array("pose_from_kitti", "rows", rows, 12, "g", g);
-  for_chunks(g.size, [&](std::size_t first, std::size_t count) {
-    for (std::size_t i = first; i < first + count; ++i)
-      for (std::size_t k = 0; k < 12; ++k) g.plane[k][i] = rows[12 * i + 4 * row_of(k) + col_of(k)];
-  });
-}
+void from_matrix4(const T* m, pose_view<T> g) { from_aos<matrix4_layout>("pose_from_matrix4", "m", m, g); }
 template <class T>
-void to_kitti(const_pose_view<T> g, T* rows) {
-  check_array("pose_to_kitti", "rows", rows, 12, "g", g);
-  for_chunks(g.size, [&](std::size_t first, std::size_t count) {
-    for (std::size_t i = first; i < first + count; ++i)
-      for (std::size_t k = 0; k < 12; ++k) rows[12 * i + 4 * row_of(k) + col_of(k)] = g.plane[k][i];
-  });
-}
+void to_matrix4(const_pose_view<T> g, T* m) { to_aos<matrix4_layout>("pose_to_matrix4", "m", g, m); }
+template <class T>
+void from_kitti(const T* rows, pose_view<T> g) { from_aos<kitti_layout>("pose_from_kitti", "rows", rows, g); }
+template <class T>
+void to_kitti(const_pose_view<T> g, T* rows) { to_aos<kitti_layout>("pose_to_kitti", "rows", g, rows); }
 
 template <class T>
 void from_tq(const_vec3_view<T> t, const_quat_view<T> q, pose_view<T> g) {

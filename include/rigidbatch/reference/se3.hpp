@@ -85,7 +85,8 @@ Vec6<T> se3_log(const Pose<T>& g) {
     rho = A.partialPivLu().solve(g.p) * theta;
   }
   Vec6<T> xi;
-  xi << rho, phi;
+  // Element by element: GCC 12 warns (array-bounds) on Eigen's packet copy of a Vec3<float> here.
+  for (int k = 0; k < 3; ++k) xi(k) = rho(k), xi(3 + k) = phi(k);
   return xi;
 }
 
