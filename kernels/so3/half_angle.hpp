@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "simd/math.hpp"
+#include "simd/series.hpp"
 
 namespace rigidbatch::detail {
 
@@ -21,14 +22,6 @@ struct even_series {
     }
   }
 };
-
-template <class B, class Series>
-RB_KERNEL B horner(const Series& s, const B& h) {
-  constexpr std::size_t n = sizeof(s.c) / sizeof(s.c[0]);
-  B p(s.c[n - 1]);
-  RB_UNROLL for (std::size_t j = 2; j <= n; ++j) p = fma(p, h, B(s.c[n - j]));
-  return p;
-}
 
 // Terms kept, for h = x^2: the first dropped term is below 1e-9 relative (float) or 1e-18
 // (double) over the range each series serves: sin(x)/x for x <= pi/2 (h <= 2.47), cos(x) and

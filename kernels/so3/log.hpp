@@ -1,5 +1,6 @@
 #pragma once
 // Register kernels: the rotation vector of a rotation matrix or of a quaternion.
+#include "so3/rotvec_factor.hpp"
 #include "so3/shepperd.hpp"
 
 namespace rigidbatch::detail {
@@ -9,10 +10,7 @@ namespace rigidbatch::detail {
 // does not depend on s. Where |v| = 0 the limit t/|v| -> 2/w is taken. Needs w >= 0.
 template <class B>
 RB_KERNEL void scaled_quat_to_rotvec(const B* Q, B* phi) {
-  const B n = sqrt(norm2(Q[1], Q[2], Q[3]));
-  const B half_theta = atan2(n, Q[0]);
-  const auto zero = n == B(0);
-  const B factor = select(zero, B(2), B(2) * half_theta) / select(zero, Q[0], n);
+  const B factor = rotvec_factor(sqrt(norm2(Q[1], Q[2], Q[3])), Q[0]);
   RB_UNROLL for (int k = 0; k < 3; ++k) phi[k] = Q[k + 1] * factor;
 }
 
