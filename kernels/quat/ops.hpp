@@ -1,7 +1,73 @@
 #pragma once
 // The quaternion and Euler-angle operations as the driver sees them.
 #include "driver/op_shape.hpp"
-#include "simd/math.hpp"
+#include "quat/algebra.hpp"
+#include "quat/euler_matrix.hpp"
+#include "quat/euler_quat.hpp"
+#include "quat/rotvec.hpp"
+#include "quat/slerp.hpp"
 
 namespace rigidbatch::detail {
+
+struct quat_mul_op : op_shape<8, 4> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_mul(in, in + 4, out); }
+};
+struct quat_conjugate_op : op_shape<4, 4> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_conjugate(in, out); }
+};
+struct quat_normalize_op : op_shape<4, 4> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_normalize(in, out); }
+};
+struct quat_rotate_op : op_shape<7, 3> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_rotate(in, in + 4, out); }
+};
+// One quaternion (uniform) for every point.
+struct quat_rotate_one_op : op_shape<3, 3, 4> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B* q, B* out) { quat_rotate(q, in, out); }
+};
+struct quat_to_rot3_op : op_shape<4, 9> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_to_rot3(in, out); }
+};
+struct rot3_to_quat_op : op_shape<9, 4> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { rot3_to_quat(in, out); }
+};
+struct quat_from_rotvec_op : op_shape<3, 4> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_from_rotvec(in, out); }
+};
+struct quat_to_rotvec_op : op_shape<4, 3> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_to_rotvec(in, out); }
+};
+// Inputs q0 (4), q1 (4), t (1).
+struct quat_slerp_op : op_shape<9, 4> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_slerp(in, in + 4, in[8], out); }
+};
+// One t (uniform) for every pair.
+struct quat_slerp_one_t_op : op_shape<8, 4, 1> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B* t, B* out) { quat_slerp(in, in + 4, t[0], out); }
+};
+struct euler_xyz_to_rot3_op : op_shape<3, 9> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { euler_xyz_to_rot3(in, out); }
+};
+struct rot3_to_euler_xyz_op : op_shape<9, 3> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { rot3_to_euler_xyz(in, out); }
+};
+struct euler_zyx_to_rot3_op : op_shape<3, 9> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { euler_zyx_to_rot3(in, out); }
+};
+struct rot3_to_euler_zyx_op : op_shape<9, 3> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { rot3_to_euler_zyx(in, out); }
+};
+struct euler_xyz_to_quat_op : op_shape<3, 4> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { euler_xyz_to_quat(in, out); }
+};
+struct quat_to_euler_xyz_op : op_shape<4, 3> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_to_euler_xyz(in, out); }
+};
+struct euler_zyx_to_quat_op : op_shape<3, 4> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { euler_zyx_to_quat(in, out); }
+};
+struct quat_to_euler_zyx_op : op_shape<4, 3> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_to_euler_zyx(in, out); }
+};
+
 }  // namespace rigidbatch::detail

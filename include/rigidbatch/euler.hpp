@@ -1,0 +1,58 @@
+#pragma once
+// Batched Euler angles (vec3 batches), in the two conventions of DESIGN.md §1:
+//   "xyz": R = Rx(phi) Ry(theta) Rz(psi),    angles stored (phi, theta, psi)
+//   "zyx": R = Rz(alpha) Ry(beta) Rx(gamma), angles stored (alpha, beta, gamma)
+// (rotations about the body axes in that order; the notes' roll-pitch-yaw and ZYX Euler angles).
+//
+// Angles in: any finite values (far outside [-pi, pi] is fine; float sin/cos are slower past
+// |x| = 64 pi). Angles out: the first and last in [-pi, pi], the middle in [-pi/2, pi/2].
+// Gimbal lock (middle angle +-pi/2, where only the sum or the difference of the outer angles is
+// defined): where the input is exactly at lock the last angle is 0 and the first carries the
+// whole rotation about the locked axis. Near lock the angles are those of the input, as
+// ill-determined as it makes them (their sensitivity to the input grows like 1/cos(middle)),
+// but they always rebuild the input rotation to rounding.
+// Argument checks, in-place use and NaN/Inf behaviour are as in so3.hpp and quat.hpp.
+#include "rigidbatch/soa.hpp"
+
+namespace rigidbatch {
+
+// R from angles. Error: max abs 1.9e-7 (float) / 3.3e-16 (double) per entry. A NaN or Inf angle
+// makes the whole matrix NaN.
+void euler_xyz_to_rot3(const_vec3_view<float> angles, rot3_view<float> R);
+void euler_xyz_to_rot3(const_vec3_view<double> angles, rot3_view<double> R);
+void euler_zyx_to_rot3(const_vec3_view<float> angles, rot3_view<float> R);
+void euler_zyx_to_rot3(const_vec3_view<double> angles, rot3_view<double> R);
+
+// Angles from R (assumed orthonormal up to rounding). The last angle comes from the two entries
+// holding cos(middle) (sin, cos)(last); the other two from R with the last rotation removed,
+// whose entries are of unit size however close the lock is. At exact lock (those two entries
+// both 0) the last angle is 0. Error: rebuilding R from the angles gives max abs 5.5e-7 (float) /
+// 8.8e-16 (double) per entry; the angles match the reference to 1.5e-7 / 2.8e-16 relative to
+// max(1, |angle|), times max(1, 1/cos(middle)) for the outer two (a rounded, slightly
+// non-orthonormal R fixes them no better).
+void rot3_to_euler_xyz(const_rot3_view<float> R, vec3_view<float> angles);
+void rot3_to_euler_xyz(const_rot3_view<double> R, vec3_view<double> angles);
+void rot3_to_euler_zyx(const_rot3_view<float> R, vec3_view<float> angles);
+void rot3_to_euler_zyx(const_rot3_view<double> R, vec3_view<double> angles);
+
+// q = qx(phi) qy(theta) qz(psi) (xyz), q = qz(alpha) qy(beta) qx(gamma) (zyx): the product of
+// the half-angle quaternions, not sign-normalised (w < 0 is possible).
+// Error: max abs 1.8e-7 (float) / 3.1e-16 (double) per component.
+void euler_xyz_to_quat(const_vec3_view<float> angles, quat_view<float> q);
+void euler_xyz_to_quat(const_vec3_view<double> angles, quat_view<double> q);
+void euler_zyx_to_quat(const_vec3_view<float> angles, quat_view<float> q);
+void euler_zyx_to_quat(const_vec3_view<double> angles, quat_view<double> q);
+
+// Angles of q / |q| directly from q (no matrix): two pairs of component sums and differences
+// ((w + y, x + z) and (w - y, x - z) for xyz) are (cos, sin) of the half-sum and half-difference
+// of the outer angles times c2 +- s2; each outer angle is one atan2 of their complex product, the
+// middle one atan2 of a sum of products over the pairs' norms. This keeps every angle accurate
+// to a few ulp even right next to gimbal lock. q and -q give the same
+// angles. The zero quaternion gives NaN. Error: max abs 2e-7 (float) / 3.5e-16 (double)
+// relative to max(1, |angle|), the same right next to lock, for |q| in [1e-3, 1e3].
+void quat_to_euler_xyz(const_quat_view<float> q, vec3_view<float> angles);
+void quat_to_euler_xyz(const_quat_view<double> q, vec3_view<double> angles);
+void quat_to_euler_zyx(const_quat_view<float> q, vec3_view<float> angles);
+void quat_to_euler_zyx(const_quat_view<double> q, vec3_view<double> angles);
+
+}  // namespace rigidbatch

@@ -1,0 +1,85 @@
+#pragma once
+// Register kernels: Euler angles to and from rotation matrices.
+//   xyz: R = Rx(phi) Ry(theta) Rz(psi),   angles (phi, theta, psi)
+//   zyx: R = Rz(alpha) Ry(beta) Rx(gamma), angles (alpha, beta, gamma)
+#include "simd/math.hpp"
+
+namespace rigidbatch::detail {
+
+// Entries that do not involve a NaN angle would stay finite: a NaN or Inf angle makes the whole
+// matrix NaN instead, so a bad element cannot pass for a rotation.
+template <class B>
+RB_KERNEL void poison_all(const B* e, B* R) {
+  const B poison = nonfinite_poison(e, 3);
+  RB_UNROLL for (int k = 0; k < 9; ++k) R[k] += poison;
+}
+
+template <class B>
+RB_KERNEL void euler_xyz_to_rot3(const B* e, B* R) {
+  const auto [s1, c1] = sincos(e[0]);
+  const auto [s2, c2] = sincos(e[1]);
+  const auto [s3, c3] = sincos(e[2]);
+  const B s1s2 = s1 * s2, c1s2 = c1 * s2;
+  R[0] = c2 * c3;
+  R[1] = -(c2 * s3);
+  R[2] = s2;
+  R[3] = fma(c1, s3, s1s2 * c3);
+  R[4] = fnma(s1s2, s3, c1 * c3);
+  R[5] = -(s1 * c2);
+  R[6] = fnma(c1s2, c3, s1 * s3);
+  R[7] = fma(c1s2, s3, s1 * c3);
+  R[8] = c1 * c2;
+  poison_all(e, R);
+}
+
+template <class B>
+RB_KERNEL void euler_zyx_to_rot3(const B* e, B* R) {
+  const auto [sa, ca] = sincos(e[0]);
+  const auto [sb, cb] = sincos(e[1]);
+  const auto [sg, cg] = sincos(e[2]);
+  const B casb = ca * sb, sasb = sa * sb;
+  R[0] = ca * cb;
+  R[1] = fms(casb, sg, sa * cg);
+  R[2] = fma(casb, cg, sa * sg);
+  R[3] = sa * cb;
+  R[4] = fma(sasb, sg, ca * cg);
+  R[5] = fms(sasb, cg, ca * sg);
+  R[6] = -sb;
+  R[7] = cb * sg;
+  R[8] = cb * cg;
+  poison_all(e, R);
+}
+
+// The last angle comes straight from the two entries that hold it times cos(theta); the other
+// two come from R Rz(psi)^T, whose entries are of unit size however close theta is to +-pi/2.
+// Near gimbal lock psi is then as (ill-)determined as the input makes it, but the three angles
+// always rebuild R to rounding. At exact lock (r00 = r01 = 0) psi = 0 and phi takes the rest.
+template <class B>
+RB_KERNEL void rot3_to_euler_xyz(const B* R, B* e) {
+  const B h = sqrt(fma(R[0], R[0], R[1] * R[1]));  // cos(theta) >= 0
+  const auto lock = h == B(0);
+  const B inv = B(1) / select(lock, B(1), h);
+  const B c = select(lock, B(1), R[0] * inv);   // cos(psi)
+  const B s = select(lock, B(0), -R[1] * inv);  // sin(psi)
+  const B poison = nonfinite_poison(R, 9);
+  e[0] = atan2(fma(R[6], s, R[7] * c), fma(R[3], s, R[4] * c)) + poison;
+  e[1] = atan2(R[2], h) + poison;
+  e[2] = select(lock, B(0), atan2(-R[1], R[0])) + poison;
+}
+
+// The same for zyx: gamma from r21, r22 (= cos(beta) (sin, cos) gamma), then R Rx(gamma)^T.
+// At exact lock (r21 = r22 = 0) gamma = 0.
+template <class B>
+RB_KERNEL void rot3_to_euler_zyx(const B* R, B* e) {
+  const B h = sqrt(fma(R[7], R[7], R[8] * R[8]));  // cos(beta) >= 0
+  const auto lock = h == B(0);
+  const B inv = B(1) / select(lock, B(1), h);
+  const B c = select(lock, B(1), R[8] * inv);  // cos(gamma)
+  const B s = select(lock, B(0), R[7] * inv);  // sin(gamma)
+  const B poison = nonfinite_poison(R, 9);
+  e[0] = atan2(fms(R[2], s, R[1] * c), fms(R[4], c, R[5] * s)) + poison;
+  e[1] = atan2(-R[6], h) + poison;
+  e[2] = select(lock, B(0), atan2(R[7], R[8])) + poison;
+}
+
+}  // namespace rigidbatch::detail
