@@ -26,7 +26,8 @@ foreach(FAMILY IN LISTS RIGIDBATCH_FAMILIES)
     configure_file(isa/family_isa.cpp.in ${tu} @ONLY)
     # ISA objects are always optimised: at -O0 xsimd leaves dozens of plain inline helpers as weak
     # symbols shared between ISA objects (the ODR hazard in DESIGN.md). Never LTO.
-    set(isa_options ${RIGIDBATCH_FLAGS_${ISA}} -O2 -fno-lto)
+    # -fvect-cost-model=dynamic lets -O2 vectorise the driver's strided gathers with permutes.
+    set(isa_options ${RIGIDBATCH_FLAGS_${ISA}} -O2 -fvect-cost-model=dynamic -fno-lto)
     if(RIGIDBATCH_SANITIZE)
       # Sanitizer instrumentation makes GCC 12 see xsimd's rem_pio2 arrays as maybe-uninitialized.
       list(APPEND isa_options -Wno-maybe-uninitialized)

@@ -43,6 +43,9 @@ struct soa_op {
   std::function<void(const input&, output&)> rigidbatch;
   std::function<void(const input&, output&)> reference;
   std::function<peer_loop<T, KO>(const input&)> eigen;  // may be empty
+  // Instead of `rigidbatch`, for calls on data of another layout (an interleaved cloud, ...):
+  // prepared once from the SoA input like a peer loop, then run on each ISA.
+  std::function<peer_loop<T, KO>(const input&)> rigidbatch_prepared;
   // Memory traffic per element; defaults to (KI + KO) * sizeof(T).
   double bytes_per_element = 0;
   // Max |got - want| / max(1, |want|) the result check accepts. The test suite holds the real

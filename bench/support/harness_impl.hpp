@@ -28,6 +28,7 @@ struct op_fixture {
   soa_batch<T, KO> want;
   soa_batch<T, KO> out;
   std::unique_ptr<peer_loop<T, KO>> eigen;
+  std::unique_ptr<peer_loop<T, KO>> prepared;  // rigidbatch on another layout
 };
 
 template <class T, std::size_t KI, std::size_t KO>
@@ -93,11 +94,22 @@ void register_op(const soa_op<T, KI, KO>& op) {
                                    [op, n, bytes, isa](benchmark::State& state) {
         if (!set_isa_or_skip(state, isa)) return;
         auto& f = detail::fixture_for(op, n);
-        op.rigidbatch(f.in, f.out);
-        if (!detail::check_or_skip(state, max_relative_difference(f.out, f.want), op.tolerance)) return;
-        for (auto _ : state) {
+        if (op.rigidbatch_prepared) {
+          if (!f.prepared) f.prepared = std::make_unique<peer_loop<T, KO>>(op.rigidbatch_prepared(f.in));
+          f.prepared->run();
+          f.prepared->result(f.out);
+          if (!detail::check_or_skip(state, max_relative_difference(f.out, f.want), op.tolerance)) return;
+          for (auto _ : state) {
+            f.prepared->run();
+            benchmark::ClobberMemory();
+          }
+        } else {
           op.rigidbatch(f.in, f.out);
-          benchmark::ClobberMemory();
+          if (!detail::check_or_skip(state, max_relative_difference(f.out, f.want), op.tolerance)) return;
+          for (auto _ : state) {
+            op.rigidbatch(f.in, f.out);
+            benchmark::ClobberMemory();
+          }
         }
         detail::set_counters(state, n, bytes);
       })->Unit(benchmark::kNanosecond);

@@ -17,6 +17,7 @@
 // completely before any of it is written back: an AoS output may be its own input (in place).
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 
 #include "dispatch/table.hpp"
@@ -102,6 +103,50 @@ constexpr std::size_t staging_tile() {
   return std::max(W, fit / W * W);
 }
 
+// xyz structs of S scalars (packed xyz: 3, 16-byte points: 4) to and from three SoA rows. With S
+// a constant the compiler vectorises these with permutes: the general strided loops below run
+// element by element and cost several times the kernel itself.
+template <std::size_t S, class T>
+void gather_xyz(const T* p, std::size_t m, T* x, T* y, T* z) {
+  for (std::size_t j = 0; j < m; ++j) {
+    x[j] = p[S * j];
+    y[j] = p[S * j + 1];
+    z[j] = p[S * j + 2];
+  }
+}
+template <std::size_t S, class T>
+void scatter_xyz(const T* x, const T* y, const T* z, std::size_t m, T* p) {
+  for (std::size_t j = 0; j < m; ++j) {
+    p[S * j] = x[j];
+    p[S * j + 1] = y[j];
+    p[S * j + 2] = z[j];
+  }
+}
+
+// dst[0, count) = src[0, count) (src register-aligned): streaming stores where dst is
+// register-aligned, plain ones for the rest.
+template <class Arch, class T>
+void copy_streaming(const T* src, std::size_t count, T* dst) {
+  using B = xsimd::batch<T, Arch>;
+  constexpr std::size_t W = B::size;
+  std::size_t i = 0;
+  if (reinterpret_cast<std::uintptr_t>(dst) % (W * sizeof(T)) == 0)
+    for (; i + W <= count; i += W) store_stream(B::load_aligned(src + i), dst + i);
+  std::memcpy(dst + i, src + i, (count - i) * sizeof(T));
+}
+
+// The stride of a side whose planes are x, y, z of one array of structs of 3 or 4 scalars
+// (plane k at base + k, all with one stride), else 0.
+template <class P>
+std::size_t xyz_struct_stride(P const* planes, const std::size_t* strides, std::size_t count) {
+  if (count != 3 || !strides) return 0;
+  const std::size_t s = strides[0];
+  if (s != 3 && s != 4) return 0;
+  for (std::size_t k = 1; k < 3; ++k)
+    if (strides[k] != s || planes[k] != planes[0] + k) return 0;
+  return s;
+}
+
 template <class Op, class T, class Arch>
 void run_staged(const batch_args<T>& a, std::size_t n) {
   constexpr std::size_t W = xsimd::batch<T, Arch>::size;
@@ -113,23 +158,53 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
   T* dst[at_least_one<NO>];
   auto in_stride = [&](std::size_t k) { return a.in_stride ? a.in_stride[k] : 1; };
   auto out_stride = [&](std::size_t k) { return a.out_stride ? a.out_stride[k] : 1; };
+  const std::size_t in_xyz = xyz_struct_stride(a.in, a.in_stride, NI);
+  const std::size_t out_xyz = xyz_struct_stride(a.out, a.out_stride, NO);
+  // Packed xyz output of a large call: interleaved in L1 first, then streamed out whole.
+  alignas(64) T aos_tile[3 * tile];
 
   for (std::size_t first = 0; first < n; first += tile) {
     const std::size_t m = std::min(tile, n - first);
     // Contiguous planes are used where they are; strided ones are gathered into the tile.
-    for (std::size_t k = 0; k < NI; ++k) {
-      const std::size_t s = in_stride(k);
-      const T* p = a.in[k] + first * s;
-      if (s == 1) {
-        src[k] = p;
-        continue;
+    if (in_xyz) {
+      const T* p = a.in[0] + first * in_xyz;
+      // The gather is a tight loop of loads that the hardware prefetchers, which stop at page
+      // boundaries, do not keep ahead of: ask for the next tile's lines while this one is used.
+      if (first + tile < n) {
+        const char* next = reinterpret_cast<const char*>(p + tile * in_xyz);
+        const std::size_t bytes = std::min(tile, n - first - tile) * in_xyz * sizeof(T);
+        for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(next + b);
       }
-      for (std::size_t j = 0; j < m; ++j) in_tile[k][j] = p[j * s];
-      src[k] = in_tile[k];
+      if (in_xyz == 3) gather_xyz<3>(p, m, in_tile[0], in_tile[1 % NI], in_tile[2 % NI]);
+      else gather_xyz<4>(p, m, in_tile[0], in_tile[1 % NI], in_tile[2 % NI]);
+      for (std::size_t k = 0; k < NI; ++k) src[k] = in_tile[k];
+    } else {
+      for (std::size_t k = 0; k < NI; ++k) {
+        const std::size_t s = in_stride(k);
+        const T* p = a.in[k] + first * s;
+        if (s == 1) {
+          src[k] = p;
+          continue;
+        }
+        for (std::size_t j = 0; j < m; ++j) in_tile[k][j] = p[j * s];
+        src[k] = in_tile[k];
+      }
     }
     for (std::size_t k = 0; k < NO; ++k)
-      dst[k] = out_stride(k) == 1 ? a.out[k] + first : out_tile[k];
+      dst[k] = (!out_xyz && out_stride(k) == 1) ? a.out[k] + first : out_tile[k];
     run_contiguous<Op, T, Arch>(src, a.uniform, dst, m);
+    if (out_xyz) {
+      T* p = a.out[0] + first * out_xyz;
+      if (a.stream && out_xyz == 3) {
+        scatter_xyz<3>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, aos_tile);
+        copy_streaming<Arch>(aos_tile, 3 * m, p);
+      } else if (out_xyz == 3) {
+        scatter_xyz<3>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, p);
+      } else {
+        scatter_xyz<4>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, p);
+      }
+      continue;
+    }
     for (std::size_t k = 0; k < NO; ++k) {
       const std::size_t s = out_stride(k);
       if (s == 1) continue;
@@ -137,6 +212,7 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
       for (std::size_t j = 0; j < m; ++j) p[j * s] = out_tile[k][j];
     }
   }
+  if (a.stream && out_xyz == 3) stream_fence<Arch>();
 }
 
 template <class Op, class T, class Arch>

@@ -1,0 +1,16 @@
+#pragma once
+// Transforming point clouds stored as arrays of structs, one pose (or rotation) for the whole
+// cloud: packed xyz (stride 3: Eigen::Matrix3Xf, std::vector<Eigen::Vector3f>, raw float[3n])
+// or 16-byte points (stride 4: PCL's PointXYZ, Open3D's padded tensors). Points go through the
+// driver's staged path, L1-sized SoA tiles, so the results are bit-identical to the SoA
+// overloads in rigidbatch/se3.hpp and rigidbatch/so3.hpp. q may be p (in place); padding is
+// neither read nor written. rigidbatch/eigen.hpp has the 3xN Eigen form.
+#include <cstddef>
+
+namespace rigidbatch {
+
+// q = R p + t for n points of `stride` scalars, x y z first; g is R row-major then t (12 scalars).
+void se3_transform_points(const float (&g)[12], const float* p, float* q, std::size_t n, std::size_t stride = 3);
+void se3_transform_points(const double (&g)[12], const double* p, double* q, std::size_t n, std::size_t stride = 3);
+
+}  // namespace rigidbatch

@@ -1,0 +1,125 @@
+// Point clouds as arrays of structs (packed xyz, 16-byte points, 3xN Eigen) transformed by one
+// pose or rotation: bit-identical to the SoA kernels, in place, padding untouched, on every ISA.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <new>
+#include <vector>
+
+#include "rigidbatch/cloud.hpp"
+#include "rigidbatch/eigen.hpp"
+#include "rigidbatch/error.hpp"
+#include "rigidbatch/layout.hpp"
+#include "rigidbatch/se3.hpp"
+#include "support/op_check.hpp"
+#include "support/so3_inputs.hpp"
+
+namespace rigidbatch::test {
+namespace {
+
+class Cloud : public IsaTest {};
+RIGIDBATCH_INSTANTIATE_FOR_EVERY_ISA(Cloud);
+
+template <class T>
+void pose12(T (&g)[12], std::uint64_t seed) {
+  const auto R = random_rotations<T>(1, seed);
+  const auto p = random_points<T>(1, 100, seed + 1);
+  for (int k = 0; k < 9; ++k) g[k] = R(0, k);
+  for (int k = 0; k < 3; ++k) g[9 + k] = p(0, k);
+}
+
+template <class T>
+void check_strided(const std::string& isa) {
+  T g[12];
+  pose12(g, 70);
+  for (std::size_t stride : {std::size_t(3), std::size_t(4)}) {
+    for (std::size_t n : driver_sizes<T>(isa)) {
+      const auto p = random_points<T>(n, 1e3, 71 + n);
+      vec3_batch<T> want(n);
+      se3_transform_points(g, p, want);
+      std::vector<T> in(n * stride + 1, T(-3)), out(n * stride + 1, T(-3));
+      vec3_to_interleaved(p, in.data(), stride);
+      se3_transform_points(g, in.data(), out.data(), n, stride);
+      se3_transform_points(g, in.data(), in.data(), n, stride);  // in place
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t k = 0; k < 3; ++k) {
+          ASSERT_EQ(out[i * stride + k], want(i, k)) << "stride " << stride << " n " << n << " i " << i;
+          ASSERT_EQ(in[i * stride + k], want(i, k)) << "in place, stride " << stride << " n " << n;
+        }
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t k = 3; k < stride; ++k) ASSERT_EQ(out[i * stride + k], T(-3)) << "padding written";
+      ASSERT_EQ(out[n * stride], T(-3)) << "wrote past the cloud";
+    }
+  }
+}
+TEST_P(Cloud, StridedCloudsMatchSoaBitForBit) {
+  check_strided<float>(GetParam());
+  check_strided<double>(GetParam());
+}
+
+// A cloud large enough (12 MB of output in float) that the driver streams its packed xyz output
+// out of L1 tiles with non-temporal stores; the array starts 64-byte aligned, as they require.
+template <class T>
+void check_streamed_cloud() {
+  T g[12];
+  pose12(g, 90);
+  const std::size_t n = std::size_t(1) << 20;
+  const auto p = random_points<T>(n, 10, 91);
+  vec3_batch<T> want(n);
+  se3_transform_points(g, p, want);
+  struct aligned_delete {
+    void operator()(T* q) const { ::operator delete[](q, std::align_val_t(64)); }
+  };
+  std::unique_ptr<T[], aligned_delete> in(new (std::align_val_t(64)) T[3 * n]);
+  std::unique_ptr<T[], aligned_delete> out(new (std::align_val_t(64)) T[3 * n]);
+  vec3_to_interleaved(p, in.get());
+  se3_transform_points(g, in.get(), out.get(), n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < 3; ++k) ASSERT_EQ(out[3 * i + k], want(i, k)) << "point " << i;
+}
+TEST_P(Cloud, LargeAlignedCloudsAreStreamedCorrectly) {
+  check_streamed_cloud<float>();
+  check_streamed_cloud<double>();
+}
+
+template <class T>
+void check_eigen_cloud() {
+  T g[12];
+  pose12(g, 80);
+  const std::size_t n = large_odd_size;
+  const auto p = random_points<T>(n, 10, 81);
+  cloud3<T> P(3, static_cast<Eigen::Index>(n)), Q(3, static_cast<Eigen::Index>(n));
+  vec3_to_eigen<T>(p, P);
+  se3_transform_points(g, P, Q);
+  vec3_batch<T> want(n);
+  se3_transform_points(g, p, want);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(Q(k, static_cast<Eigen::Index>(i)), want(i, k));
+  se3_transform_points(g, P, P);  // in place
+  EXPECT_TRUE(P == Q);
+  T R[9];
+  for (int k = 0; k < 9; ++k) R[k] = g[k];
+  so3_apply(R, Q, Q);
+  vec3_batch<T> rotated(n);
+  so3_apply(R, want, rotated);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(Q(k, static_cast<Eigen::Index>(i)), rotated(i, k));
+}
+TEST_P(Cloud, EigenCloudsMatchSoaBitForBit) {
+  check_eigen_cloud<float>();
+  check_eigen_cloud<double>();
+}
+
+TEST(CloudArguments, BadCallsAreErrors) {
+  float g[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  std::vector<float> a(40);
+  EXPECT_THROW(se3_transform_points(g, a.data(), a.data(), 10, 2), rigidbatch::error);
+  EXPECT_THROW(se3_transform_points(g, nullptr, a.data(), 10), rigidbatch::error);
+  EXPECT_THROW(se3_transform_points(g, a.data(), a.data() + 3, 10), rigidbatch::error);  // one point off
+  EXPECT_NO_THROW(se3_transform_points(g, nullptr, nullptr, 0));
+  cloud3<float> P(3, 4), Q(3, 5);
+  EXPECT_THROW(se3_transform_points(g, P, Q), rigidbatch::error);
+}
+
+}  // namespace
+}  // namespace rigidbatch::test
