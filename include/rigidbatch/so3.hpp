@@ -14,13 +14,18 @@
 namespace rigidbatch {
 
 // R = exp(hat(phi)) by Rodrigues' formula, for any phi (theta is not limited to [0, pi]).
-// Error: max abs 4e-7 (float) / 9e-16 (double) per entry for theta <= 10 pi.
+// For theta <= pi the coefficients come from series in theta^2 (no sin/cos call); beyond, from
+// sin/cos with range reduction. Measured max error per entry against a long-double reference on
+// the same inputs: 6.2e-7 (float) / 1.4e-15 (double) for theta <= pi; for theta up to 10 pi,
+// 2.3e-7 / 4.0e-16 times max(1, theta) (the input's own rounding fixes theta only that well).
 void so3_exp(const_vec3_view<float> phi, rot3_view<float> R);
 void so3_exp(const_vec3_view<double> phi, rot3_view<double> R);
 
-// phi = log(R) with theta = |phi| in [0, pi]. Accurate across the whole range, including theta
-// near 0 and near pi (the axis then comes from the symmetric part of R). At theta = pi exactly, phi
+// phi = log(R) with theta = |phi| in [0, pi], through Shepperd's quaternion (the largest of
+// 1 + tr R, 1 + r00 - r11 - r22, ... from a square root, the rest from off-diagonal sums), so it
+// is accurate across the whole range, near theta = 0 and near pi alike. At theta = pi exactly, phi
 // and -phi are both logarithms; either may be returned. R is assumed orthonormal up to rounding.
+// Measured max error 3.0e-7 (float) / 5.6e-16 (double) relative to max(1, theta).
 void so3_log(const_rot3_view<float> R, vec3_view<float> phi);
 void so3_log(const_rot3_view<double> R, vec3_view<double> phi);
 
