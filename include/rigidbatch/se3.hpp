@@ -66,8 +66,8 @@ void se3_interpolate(const_pose_view<double> a, const_pose_view<double> b, doubl
 void se3_transform_points(const_pose_view<float> g, const_vec3_view<float> p, vec3_view<float> q);
 void se3_transform_points(const_pose_view<double> g, const_vec3_view<double> p, vec3_view<double> q);
 // q = R p + t, one pose (12 scalars: R row-major, then t) for a whole SoA cloud; q may be p
-// (in place). Array-of-structs clouds (interleaved xyz, 16-byte points, 3xN matrices) are to be
-// staged onto the same kernel by the driver; they have no entry point yet.
+// (in place). Array-of-structs clouds (interleaved xyz, 16-byte points, 3xN matrices) run the same
+// kernel through the driver's staged path: rigidbatch/cloud.hpp and rigidbatch/eigen.hpp.
 void se3_transform_points(const float (&g)[12], const_vec3_view<float> p, vec3_view<float> q);
 void se3_transform_points(const double (&g)[12], const_vec3_view<double> p, vec3_view<double> q);
 
