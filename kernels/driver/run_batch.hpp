@@ -69,8 +69,13 @@ void run_contiguous(const T* const* in, const T* uniform, T* const* out, std::si
   B u[at_least_one<NU>];
   for (std::size_t k = 0; k < NU; ++k) u[k] = B(uniform[k]);
 
+  // A streaming store narrower than a cache line leaves the line partly written in one of the
+  // core's few write-combining buffers until its other parts arrive; with many output planes
+  // those buffers thrash (36 planes of 16-byte stores ran ~50x slower). Stream only when every
+  // store fills a whole line, or the planes are few.
+  constexpr bool whole_lines = W * sizeof(T) >= 64;
   std::size_t i;
-  if (stream) {
+  if (stream && (whole_lines || NO <= 4)) {
     i = run_blocks<true, Op, T, Arch>(in, u, out, n);
     stream_fence<Arch>();
   } else {
