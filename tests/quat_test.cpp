@@ -467,6 +467,20 @@ void check_layouts(const std::string& isa) {
         ASSERT_EQ(std::memcmp(back.plane(k), q.plane(k), n * sizeof(T)), 0) << "stride " << stride << " n " << n;
     }
   }
+  // Outputs past 8 MiB take the streaming-store path (whole lines per plane, then the odd tail).
+  {
+    const std::size_t n = 600013;
+    quat_batch<T> q(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < 4; ++k) q(i, k) = static_cast<T>(ld(i) + ld(k) / 4);
+    std::vector<T> aos(4 * n);
+    quat_to_xyzw(q, aos.data());
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < 4; ++k) ASSERT_EQ(aos[4 * i + k], q(i, (k + 1) % 4)) << "streamed out, element " << i;
+    quat_batch<T> back(n);
+    quat_from_xyzw(aos.data(), n, back);
+    for (std::size_t k = 0; k < 4; ++k) ASSERT_EQ(std::memcmp(back.plane(k), q.plane(k), n * sizeof(T)), 0) << "streamed in";
+  }
   for (std::size_t n : driver_sizes<T>(isa)) {
     const auto q = to_batch<T>(scaled_quaternions(n, 40 + n));
     std::vector<Eigen::Quaternion<T>> e(n);
@@ -508,8 +522,10 @@ TEST(QuatErrors, MessagesNameTheFunctionAndArgument) {
   EXPECT_NE(message_of([&] { quat_to_rot3(a, R); }).find("quat_to_rot3: 'R' has 7"), std::string::npos);
   EXPECT_NE(message_of([&] { quat_slerp(a, c, soa_view<const float, 1>({nullptr}, 5), c); }).find("quat_slerp: plane 0 of 't' is null"),
             std::string::npos);
-  EXPECT_NE(message_of([&] { quat_from_xyzw(static_cast<const float*>(nullptr), 5, a); }).find("quat_from_xyzw: plane"),
-            std::string::npos);
+  EXPECT_EQ(message_of([&] { quat_from_xyzw(static_cast<const float*>(nullptr), 5, a); }),
+            "rigidbatch::quat_from_xyzw: 'xyzw' is null (size 5)");
+  EXPECT_EQ(message_of([&] { quat_from_xyzw(static_cast<const float*>(nullptr), 4, a); }),
+            "rigidbatch::quat_from_xyzw: 'q' has 5 elements but 'xyzw' has 4");
   EXPECT_NE(message_of([&] { quat_to_xyzw(a, static_cast<float*>(nullptr), 3); }).find("quat_to_xyzw: 'stride'"),
             std::string::npos);
   // Overlapping outputs, and an xyzw array overlapping a plane.
@@ -520,7 +536,8 @@ TEST(QuatErrors, MessagesNameTheFunctionAndArgument) {
   std::vector<float> xyzw(20);
   quat_view<float> into_array = a;
   into_array.plane[2] = xyzw.data() + 2;
-  EXPECT_NE(message_of([&] { quat_from_xyzw(xyzw.data(), 5, into_array); }).find("quat_from_xyzw"), std::string::npos);
+  EXPECT_EQ(message_of([&] { quat_from_xyzw(xyzw.data(), 5, into_array); }),
+            "rigidbatch::quat_from_xyzw: 'xyzw' (5 quaternions, stride 4) overlaps plane 2 of 'q'");
   EXPECT_EQ(message_of([&] { quat_from_xyzw(xyzw.data(), 5, a); }), "(no exception)");
 }
 

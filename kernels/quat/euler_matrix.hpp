@@ -2,7 +2,7 @@
 // Register kernels: Euler angles to and from rotation matrices.
 //   xyz: R = Rx(phi) Ry(theta) Rz(psi),   angles (phi, theta, psi)
 //   zyx: R = Rz(alpha) Ry(beta) Rx(gamma), angles (alpha, beta, gamma)
-#include "simd/math.hpp"
+#include "quat/half_angles.hpp"
 
 namespace rigidbatch::detail {
 
@@ -16,9 +16,9 @@ RB_KERNEL void poison_all(const B* e, B* R) {
 
 template <class B>
 RB_KERNEL void euler_xyz_to_rot3(const B* e, B* R) {
-  const auto [s1, c1] = sincos(e[0]);
-  const auto [s2, c2] = sincos(e[1]);
-  const auto [s3, c3] = sincos(e[2]);
+  const auto [s1, c1] = sincos_full(e[0]);
+  const auto [s2, c2] = sincos_full(e[1]);
+  const auto [s3, c3] = sincos_full(e[2]);
   const B s1s2 = s1 * s2, c1s2 = c1 * s2;
   R[0] = c2 * c3;
   R[1] = -(c2 * s3);
@@ -34,9 +34,9 @@ RB_KERNEL void euler_xyz_to_rot3(const B* e, B* R) {
 
 template <class B>
 RB_KERNEL void euler_zyx_to_rot3(const B* e, B* R) {
-  const auto [sa, ca] = sincos(e[0]);
-  const auto [sb, cb] = sincos(e[1]);
-  const auto [sg, cg] = sincos(e[2]);
+  const auto [sa, ca] = sincos_full(e[0]);
+  const auto [sb, cb] = sincos_full(e[1]);
+  const auto [sg, cg] = sincos_full(e[2]);
   const B casb = ca * sb, sasb = sa * sb;
   R[0] = ca * cb;
   R[1] = fms(casb, sg, sa * cg);

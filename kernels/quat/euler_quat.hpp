@@ -1,15 +1,15 @@
 #pragma once
 // Register kernels: Euler angles to and from quaternions, directly (no matrix in between).
-#include "simd/math.hpp"
+#include "quat/half_angles.hpp"
 
 namespace rigidbatch::detail {
 
 // q = qx(phi) qy(theta) qz(psi), the product of the three half-angle quaternions written out.
 template <class B>
 RB_KERNEL void euler_xyz_to_quat(const B* e, B* q) {
-  const auto [s1, c1] = sincos(B(0.5) * e[0]);
-  const auto [s2, c2] = sincos(B(0.5) * e[1]);
-  const auto [s3, c3] = sincos(B(0.5) * e[2]);
+  const auto [s1, c1] = sincos_half(e[0]);
+  const auto [s2, c2] = sincos_half(e[1]);
+  const auto [s3, c3] = sincos_half(e[2]);
   const B c1c2 = c1 * c2, s1s2 = s1 * s2, s1c2 = s1 * c2, c1s2 = c1 * s2;
   q[0] = fnma(s1s2, s3, c1c2 * c3);
   q[1] = fma(c1s2, s3, s1c2 * c3);
@@ -20,9 +20,9 @@ RB_KERNEL void euler_xyz_to_quat(const B* e, B* q) {
 // q = qz(alpha) qy(beta) qx(gamma).
 template <class B>
 RB_KERNEL void euler_zyx_to_quat(const B* e, B* q) {
-  const auto [s1, c1] = sincos(B(0.5) * e[0]);
-  const auto [s2, c2] = sincos(B(0.5) * e[1]);
-  const auto [s3, c3] = sincos(B(0.5) * e[2]);
+  const auto [s1, c1] = sincos_half(e[0]);
+  const auto [s2, c2] = sincos_half(e[1]);
+  const auto [s3, c3] = sincos_half(e[2]);
   const B c1c2 = c1 * c2, s1s2 = s1 * s2, s1c2 = s1 * c2, c1s2 = c1 * s2;
   q[0] = fma(s1s2, s3, c1c2 * c3);
   q[1] = fnma(s1s2, c3, c1c2 * s3);

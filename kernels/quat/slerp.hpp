@@ -1,6 +1,6 @@
 #pragma once
 // Register kernel: spherical linear interpolation between unit quaternions.
-#include "simd/math.hpp"
+#include "quat/half_angles.hpp"
 
 namespace rigidbatch::detail {
 
@@ -30,13 +30,14 @@ RB_KERNEL void quat_slerp(const B* q0, const B* q1, const B& t, B* q) {
     m2 = fma(dm, dm, m2);
     p2 = fma(dp, dp, p2);
   }
-  const B half = atan2(sqrt(m2), sqrt(p2));
+  const B nm = sqrt(m2), np = sqrt(p2);
+  const B half = atan2(nm, np);
   const B a = half + half;
   // |q0 - q1'|^2 + |q0 + q1'|^2 = 4 for unit inputs: sin a and cos a from the same two norms.
   const B inv4 = B(1) / (m2 + p2);
-  const B sin_a = B(2) * sqrt(m2 * p2) * inv4;
+  const B sin_a = B(2) * (nm * np) * inv4;
   const B cos_a = (p2 - m2) * inv4;
-  const auto [s, c] = sincos(t * a);
+  const auto [s, c] = sincos_full(t * a);
   const B threshold(sizeof(T) == 4 ? T(0.05) : T(1e-3));
   const auto small = a < threshold;
   const B k1 = select(small, sin_ratio_series(t, a * a), s / select(small, B(1), sin_a));
