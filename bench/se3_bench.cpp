@@ -9,6 +9,7 @@
 #include "rigidbatch/pose_layout.hpp"
 #include "rigidbatch/reference/se3.hpp"
 #include "rigidbatch/se3.hpp"
+#include "support/aos_loop.hpp"
 #include "support/harness.hpp"
 #include "support/inputs.hpp"
 #include "support/registry.hpp"
@@ -68,21 +69,6 @@ soa_batch<T, 12> random_poses(std::size_t n, std::uint64_t seed) {
 template <class T>
 soa_batch<T, 6> random_twists(std::size_t n, std::uint64_t seed) {
   return join(random_points<T>(n, seed + 1), random_rotation_vectors<T>(n, seed));
-}
-
-// A loop over AoS inputs, as a user holding std::vector<Eigen::Isometry3> would write it.
-template <class T, std::size_t KO, class In, class Out, class Step, class Export>
-peer_loop<T, KO> aos_loop(std::vector<In> in, Step step, Export to_soa) {
-  auto data = std::make_shared<std::pair<std::vector<In>, std::vector<Out>>>(std::move(in), std::vector<Out>());
-  data->second.resize(data->first.size());
-  return {[data, step] {
-            const In* x = data->first.data();
-            Out* y = data->second.data();
-            for (std::size_t i = 0, n = data->first.size(); i < n; ++i) y[i] = step(x[i]);
-          },
-          [data, to_soa](soa_batch<T, KO>& out) {
-            for (std::size_t i = 0; i < data->second.size(); ++i) to_soa(out, i, data->second[i]);
-          }};
 }
 
 template <class T, std::size_t KI, std::size_t KO, class Ref>

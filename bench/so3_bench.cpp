@@ -5,6 +5,7 @@
 
 #include "rigidbatch/reference/so3.hpp"
 #include "rigidbatch/so3.hpp"
+#include "support/aos_loop.hpp"
 #include "support/harness.hpp"
 #include "support/inputs.hpp"
 #include "support/registry.hpp"
@@ -14,21 +15,6 @@ namespace {
 
 template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
 template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
-
-// An Eigen loop over AoS arrays, as a user holding std::vector<Eigen::...> would write it.
-template <class T, std::size_t KO, class In, class Out, class Step, class Export>
-peer_loop<T, KO> eigen_loop(std::vector<In> in, Step step, Export to_soa) {
-  auto data = std::make_shared<std::pair<std::vector<In>, std::vector<Out>>>(std::move(in), std::vector<Out>());
-  data->second.resize(data->first.size());
-  return {[data, step] {
-            const In* x = data->first.data();
-            Out* y = data->second.data();
-            for (std::size_t i = 0, n = data->first.size(); i < n; ++i) y[i] = step(x[i]);
-          },
-          [data, to_soa](soa_batch<T, KO>& out) {
-            for (std::size_t i = 0; i < data->second.size(); ++i) to_soa(out, i, data->second[i]);
-          }};
-}
 
 template <class T, std::size_t K>
 std::vector<V3<T>> aos_vec3(const soa_batch<T, K>& b, std::size_t first = 0) {
@@ -53,7 +39,7 @@ void register_so3() {
     for (std::size_t i = 0; i < in.size(); ++i) put_mat3(out, i, reference::so3_exp<T>(vec3_at(in, i)));
   };
   exp.eigen = [](const auto& in) {
-    return eigen_loop<T, 9, V3<T>, M3<T>>(
+    return aos_loop<T, 9, V3<T>, M3<T>>(
         aos_vec3(in),
         [](const V3<T>& phi) {
           const T t = phi.norm();
@@ -71,7 +57,7 @@ void register_so3() {
     for (std::size_t i = 0; i < in.size(); ++i) put_vec3(out, i, reference::so3_log<T>(mat3_at(in, i)));
   };
   log.eigen = [](const auto& in) {
-    return eigen_loop<T, 3, M3<T>, V3<T>>(
+    return aos_loop<T, 3, M3<T>, V3<T>>(
         aos_mat3(in),
         [](const M3<T>& R) {
           const Eigen::AngleAxis<T> aa(R);
@@ -94,7 +80,7 @@ void register_so3() {
   compose.eigen = [](const auto& in) {
     std::vector<std::pair<M3<T>, M3<T>>> ab(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) ab[i] = {mat3_at(in, i), mat3_at(in, i, 9)};
-    return eigen_loop<T, 9, std::pair<M3<T>, M3<T>>, M3<T>>(
+    return aos_loop<T, 9, std::pair<M3<T>, M3<T>>, M3<T>>(
         std::move(ab), [](const std::pair<M3<T>, M3<T>>& x) { return (x.first * x.second).eval(); },
         [](auto& out, std::size_t i, const M3<T>& R) { put_mat3(out, i, R); });
   };
@@ -108,7 +94,7 @@ void register_so3() {
     for (std::size_t i = 0; i < in.size(); ++i) put_mat3(out, i, reference::so3_inverse<T>(mat3_at(in, i)));
   };
   inverse.eigen = [](const auto& in) {
-    return eigen_loop<T, 9, M3<T>, M3<T>>(
+    return aos_loop<T, 9, M3<T>, M3<T>>(
         aos_mat3(in), [](const M3<T>& R) { return R.transpose().eval(); },
         [](auto& out, std::size_t i, const M3<T>& R) { put_mat3(out, i, R); });
   };
@@ -127,7 +113,7 @@ void register_so3() {
   apply.eigen = [](const auto& in) {
     std::vector<std::pair<M3<T>, V3<T>>> rp(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) rp[i] = {mat3_at(in, i), vec3_at(in, i, 9)};
-    return eigen_loop<T, 3, std::pair<M3<T>, V3<T>>, V3<T>>(
+    return aos_loop<T, 3, std::pair<M3<T>, V3<T>>, V3<T>>(
         std::move(rp), [](const std::pair<M3<T>, V3<T>>& x) { return (x.first * x.second).eval(); },
         [](auto& out, std::size_t i, const V3<T>& v) { put_vec3(out, i, v); });
   };
