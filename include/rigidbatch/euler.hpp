@@ -16,7 +16,7 @@
 
 namespace rigidbatch {
 
-// R from angles. Error: max abs 1.9e-7 (float) / 3.3e-16 (double) per entry. A NaN or Inf angle
+// R from angles. Error: max abs 4.1e-7 (float) / 8.5e-16 (double) per entry. A NaN or Inf angle
 // makes the whole matrix NaN.
 void euler_xyz_to_rot3(const_vec3_view<float> angles, rot3_view<float> R);
 void euler_xyz_to_rot3(const_vec3_view<double> angles, rot3_view<double> R);
@@ -37,7 +37,7 @@ void rot3_to_euler_zyx(const_rot3_view<double> R, vec3_view<double> angles);
 
 // q = qx(phi) qy(theta) qz(psi) (xyz), q = qz(alpha) qy(beta) qx(gamma) (zyx): the product of
 // the half-angle quaternions, not sign-normalised (w < 0 is possible).
-// Error: max abs 1.8e-7 (float) / 3.1e-16 (double) per component.
+// Error: max abs 2.5e-7 (float) / 5.1e-16 (double) per component.
 void euler_xyz_to_quat(const_vec3_view<float> angles, quat_view<float> q);
 void euler_xyz_to_quat(const_vec3_view<double> angles, quat_view<double> q);
 void euler_zyx_to_quat(const_vec3_view<float> angles, quat_view<float> q);

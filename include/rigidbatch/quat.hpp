@@ -69,7 +69,7 @@ void quat_from_rotvec(const_vec3_view<double> phi, quat_view<double> q);
 
 // phi = omega theta of q / |q| with theta = 2 atan2(|v|, |w|) in [0, pi]: q with w < 0 is taken
 // as -q first. Accurate at theta near 0 and pi. At w = 0 (theta = pi) phi and -phi are both
-// right; the sign follows v. Error: max abs 2.1e-7 (float) / 4e-16 (double) relative to
+// right; the sign follows v. Error: max abs 2.8e-7 (float) / 5.9e-16 (double) relative to
 // max(1, theta), for |q| in [1e-3, 1e3].
 void quat_to_rotvec(const_quat_view<float> q, vec3_view<float> phi);
 void quat_to_rotvec(const_quat_view<double> q, vec3_view<double> phi);
@@ -80,7 +80,7 @@ void quat_to_rotvec(const_quat_view<double> q, vec3_view<double> phi);
 // q(0) = q0, q(1) = q1' (which may be -q1). Small a (below 0.05 in float, 1e-3 in double) uses
 // the series of sin(t a)/sin(a), so q0 = q1 is exact interpolation, not 0/0. t outside [0, 1]
 // extrapolates along the same great circle. q0 and q1 are assumed unit; the result is then unit
-// to rounding. Error: max abs 2.3e-7 (float) / 4.2e-16 (double) for t in [0, 1].
+// to rounding. Error: max abs 2.8e-7 (float) / 5.7e-16 (double) for t in [0, 1].
 void quat_slerp(const_quat_view<float> q0, const_quat_view<float> q1, const_scalar_view<float> t,
                 quat_view<float> q);
 void quat_slerp(const_quat_view<double> q0, const_quat_view<double> q1, const_scalar_view<double> t,

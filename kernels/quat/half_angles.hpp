@@ -18,13 +18,14 @@ RB_KERNEL sin_cos<B> sincos_half(const B& a) {
   return {a * k.s_over_t, k.c};
 }
 
-// sin(a), cos(a) from the half angle: 2 s c (full relative accuracy) and 1 - 2 s^2 (full
-// absolute accuracy, no cancellation near a = 0).
+// sin(a), cos(a) from the half angle: 2 s c, and 1 - 2 s^2 or 2 c^2 - 1, whichever squares the
+// smaller of s, c (the error of s or c enters times 4 s^2 or 4 c^2, so at most twice its own).
 template <class B>
 RB_KERNEL sin_cos<B> sincos_full(const B& a) {
   const auto h = sincos_half(a);
-  const B s2 = h.s + h.s;
-  return {s2 * h.c, fnma(s2, h.s, B(1))};
+  const B s2 = h.s + h.s, c2 = h.c + h.c;
+  const B cos_a = select(abs(h.s) < abs(h.c), fnma(s2, h.s, B(1)), fms(c2, h.c, B(1)));
+  return {s2 * h.c, cos_a};
 }
 
 }  // namespace rigidbatch::detail
