@@ -29,6 +29,10 @@ namespace rigidbatch::detail {
 template <std::size_t N>
 constexpr std::size_t at_least_one = N == 0 ? 1 : N;
 
+// Elements ahead of the current block that large calls prefetch, per plane (2 KiB).
+template <class T>
+constexpr std::size_t prefetch_distance = 2048 / sizeof(T);
+
 // Whole registers: elements [0, n - n % W).
 template <bool Stream, class Op, class T, class Arch>
 std::size_t run_blocks(const T* const* in, const xsimd::batch<T, Arch>* u, T* const* out, std::size_t n) {
@@ -47,6 +51,11 @@ std::size_t run_blocks(const T* const* in, const xsimd::batch<T, Arch>* u, T* co
   for (; i + W <= n; i += W) {
     B x[at_least_one<NI>];
     B y[at_least_one<NO>];
+    if constexpr (Stream) {
+      // Large calls: fetch each input plane well ahead. A compute-heavy kernel (so3_log) fills
+      // the out-of-order window with arithmetic before the hardware prefetchers have ramped up.
+      RB_UNROLL for (std::size_t k = 0; k < NI; ++k) __builtin_prefetch(src[k] + i + prefetch_distance<T>);
+    }
     RB_UNROLL for (std::size_t k = 0; k < NI; ++k) x[k] = B::load_unaligned(src[k] + i);
     Op::apply(x, u, y);
     if constexpr (Stream) {
