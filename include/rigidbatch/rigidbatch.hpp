@@ -1,9 +1,12 @@
 #pragma once
-// Everything rigidbatch offers, in one include.
+// Everything rigidbatch offers, in one include (the Eigen front ends are rigidbatch/eigen.hpp,
+// the scalar reference rigidbatch/reference/*.hpp; both need Eigen).
 #include "rigidbatch/adjoint.hpp"
+#include "rigidbatch/cloud.hpp"
 #include "rigidbatch/dispatch.hpp"
 #include "rigidbatch/error.hpp"
 #include "rigidbatch/euler.hpp"
+#include "rigidbatch/layout.hpp"
 #include "rigidbatch/pose_layout.hpp"
 #include "rigidbatch/quat.hpp"
 #include "rigidbatch/quat_layout.hpp"
