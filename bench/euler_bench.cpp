@@ -9,6 +9,7 @@
 
 #include "rigidbatch/euler.hpp"
 #include "rigidbatch/reference/euler.hpp"
+#include "support/aos_loop.hpp"
 #include "support/harness.hpp"
 #include "support/inputs.hpp"
 #include "support/registry.hpp"
@@ -45,24 +46,6 @@ V3<T> canonical(const V3<T>& e) {
   return V3<T>(wrap(e(0) + T(M_PI)), (e(1) > 0 ? T(M_PI) : -T(M_PI)) - e(1), wrap(e(2) + T(M_PI)));
 }
 
-template <class T, std::size_t KO, class In, class Out, class Step, class Export>
-peer_loop<T, KO> eigen_loop(std::vector<In> in, Step step, Export to_soa) {
-  auto data = std::make_shared<std::pair<std::vector<In>, std::vector<Out>>>(std::move(in), std::vector<Out>());
-  data->second.resize(data->first.size());
-  return {[data, step] {
-            const In* x = data->first.data();
-            Out* y = data->second.data();
-            for (std::size_t i = 0, n = data->first.size(); i < n; ++i) y[i] = step(x[i]);
-          },
-          [data, to_soa](soa_batch<T, KO>& out) {
-            for (std::size_t i = 0; i < data->second.size(); ++i) to_soa(out, i, data->second[i]);
-          }};
-}
-
-template <class T, std::size_t K>
-void put_vec4(soa_batch<T, K>& b, std::size_t i, const V4<T>& v) {
-  for (int k = 0; k < 4; ++k) b(i, k) = v(k);
-}
 
 struct xyz {
   static constexpr const char* name = "xyz";
@@ -114,7 +97,7 @@ void register_convention() {
     for (std::size_t i = 0; i < in.size(); ++i) put_mat3(out, i, C::template ref_to_rot3<T>(vec3_at(in, i)));
   };
   to_rot3.eigen = [angles_aos](const auto& in) {
-    return eigen_loop<T, 9, V3<T>, M3<T>>(
+    return aos_loop<T, 9, V3<T>, M3<T>>(
         angles_aos(in), [](const V3<T>& e) { return eigen_quat<C, T>(e).toRotationMatrix(); },
         [](auto& out, std::size_t i, const M3<T>& R) { put_mat3(out, i, R); });
   };
@@ -128,7 +111,7 @@ void register_convention() {
     for (std::size_t i = 0; i < in.size(); ++i) put_vec4(out, i, C::template ref_to_quat<T>(vec3_at(in, i)));
   };
   to_quat.eigen = [angles_aos](const auto& in) {
-    return eigen_loop<T, 4, V3<T>, Q<T>>(
+    return aos_loop<T, 4, V3<T>, Q<T>>(
         angles_aos(in), [](const V3<T>& e) { return eigen_quat<C, T>(e); },
         [](auto& out, std::size_t i, const Q<T>& q) { put_vec4(out, i, V4<T>(q.w(), q.x(), q.y(), q.z())); });
   };
@@ -149,7 +132,7 @@ void register_convention() {
   from_rot3.eigen = [](const auto& in) {
     std::vector<M3<T>> R(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) R[i] = mat3_at(in, i);
-    return eigen_loop<T, 3, M3<T>, V3<T>>(
+    return aos_loop<T, 3, M3<T>, V3<T>>(
         std::move(R), [](const M3<T>& m) { return V3<T>(m.eulerAngles(C::a0, C::a1, C::a2)); },
         [](auto& out, std::size_t i, const V3<T>& e) { put_vec3(out, i, canonical(e)); });
   };
@@ -171,7 +154,7 @@ void register_convention() {
   from_quat.eigen = [](const auto& in) {
     std::vector<Q<T>> q(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) q[i] = Q<T>(in(i, 0), in(i, 1), in(i, 2), in(i, 3));
-    return eigen_loop<T, 3, Q<T>, V3<T>>(
+    return aos_loop<T, 3, Q<T>, V3<T>>(
         std::move(q), [](const Q<T>& x) { return V3<T>(x.toRotationMatrix().eulerAngles(C::a0, C::a1, C::a2)); },
         [](auto& out, std::size_t i, const V3<T>& e) { put_vec3(out, i, canonical(e)); });
   };

@@ -12,6 +12,7 @@
 #include "rigidbatch/quat.hpp"
 #include "rigidbatch/quat_layout.hpp"
 #include "rigidbatch/reference/quat.hpp"
+#include "support/aos_loop.hpp"
 #include "support/harness.hpp"
 #include "support/inputs.hpp"
 #include "support/registry.hpp"
@@ -37,16 +38,8 @@ soa_batch<T, 4> random_quats(std::size_t n, std::uint64_t seed, double max_angle
 }
 
 template <class T, std::size_t K>
-V4<T> vec4_at(const soa_batch<T, K>& b, std::size_t i, std::size_t first = 0) {
-  return {b(i, first), b(i, first + 1), b(i, first + 2), b(i, first + 3)};
-}
-template <class T, std::size_t K>
 Q<T> quat_at(const soa_batch<T, K>& b, std::size_t i, std::size_t first = 0) {
   return Q<T>(b(i, first), b(i, first + 1), b(i, first + 2), b(i, first + 3));
-}
-template <class T, std::size_t K>
-void put_vec4(soa_batch<T, K>& b, std::size_t i, const V4<T>& v) {
-  for (int k = 0; k < 4; ++k) b(i, k) = v(k);
 }
 // Eigen's quaternions may come out with w < 0 where ours have w >= 0 (same rotation): compare
 // the representative with w >= 0.
@@ -54,21 +47,6 @@ template <class T, std::size_t K>
 void put_quat(soa_batch<T, K>& b, std::size_t i, const Q<T>& q, bool positive_w = false) {
   const T s = positive_w && q.w() < 0 ? T(-1) : T(1);
   put_vec4(b, i, V4<T>(s * q.w(), s * q.x(), s * q.y(), s * q.z()));
-}
-
-// An Eigen loop over AoS arrays, prepared outside the timing.
-template <class T, std::size_t KO, class In, class Out, class Step, class Export>
-peer_loop<T, KO> eigen_loop(std::vector<In> in, Step step, Export to_soa) {
-  auto data = std::make_shared<std::pair<std::vector<In>, std::vector<Out>>>(std::move(in), std::vector<Out>());
-  data->second.resize(data->first.size());
-  return {[data, step] {
-            const In* x = data->first.data();
-            Out* y = data->second.data();
-            for (std::size_t i = 0, n = data->first.size(); i < n; ++i) y[i] = step(x[i]);
-          },
-          [data, to_soa](soa_batch<T, KO>& out) {
-            for (std::size_t i = 0; i < data->second.size(); ++i) to_soa(out, i, data->second[i]);
-          }};
 }
 
 template <class T, std::size_t K>
@@ -97,7 +75,7 @@ void register_algebra() {
   mul.eigen = [](const auto& in) {
     std::vector<std::pair<Q<T>, Q<T>>> pq(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) pq[i] = {quat_at(in, i), quat_at(in, i, 4)};
-    return eigen_loop<T, 4, std::pair<Q<T>, Q<T>>, Q<T>>(
+    return aos_loop<T, 4, std::pair<Q<T>, Q<T>>, Q<T>>(
         std::move(pq), [](const std::pair<Q<T>, Q<T>>& x) { return Q<T>(x.first * x.second); },
         [](auto& out, std::size_t i, const Q<T>& q) { put_quat(out, i, q); });
   };
@@ -111,7 +89,7 @@ void register_algebra() {
     put_vec4(out, i, reference::quat_conjugate<T>(vec4_at(in, i)));
   });
   conj.eigen = [](const auto& in) {
-    return eigen_loop<T, 4, Q<T>, Q<T>>(
+    return aos_loop<T, 4, Q<T>, Q<T>>(
         aos_quat(in), [](const Q<T>& q) { return q.conjugate(); },
         [](auto& out, std::size_t i, const Q<T>& q) { put_quat(out, i, q); });
   };
@@ -134,7 +112,7 @@ void register_algebra() {
     put_vec4(out, i, reference::quat_normalize<T>(vec4_at(in, i)));
   });
   normalize.eigen = [](const auto& in) {
-    return eigen_loop<T, 4, Q<T>, Q<T>>(
+    return aos_loop<T, 4, Q<T>, Q<T>>(
         aos_quat(in), [](const Q<T>& q) { return q.normalized(); },
         [](auto& out, std::size_t i, const Q<T>& q) { put_quat(out, i, q); });
   };
@@ -150,7 +128,7 @@ void register_algebra() {
   rotate.eigen = [](const auto& in) {
     std::vector<std::pair<Q<T>, V3<T>>> qp(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) qp[i] = {quat_at(in, i), vec3_at(in, i, 4)};
-    return eigen_loop<T, 3, std::pair<Q<T>, V3<T>>, V3<T>>(
+    return aos_loop<T, 3, std::pair<Q<T>, V3<T>>, V3<T>>(
         std::move(qp), [](const std::pair<Q<T>, V3<T>>& x) { return V3<T>(x.first * x.second); },
         [](auto& out, std::size_t i, const V3<T>& v) { put_vec3(out, i, v); });
   };
@@ -193,7 +171,7 @@ void register_conversions() {
     put_mat3(out, i, reference::quat_to_rot3<T>(vec4_at(in, i)));
   });
   to_rot3.eigen = [](const auto& in) {
-    return eigen_loop<T, 9, Q<T>, M3<T>>(
+    return aos_loop<T, 9, Q<T>, M3<T>>(
         aos_quat(in), [](const Q<T>& q) { return q.toRotationMatrix(); },
         [](auto& out, std::size_t i, const M3<T>& R) { put_mat3(out, i, R); });
   };
@@ -215,7 +193,7 @@ void register_conversions() {
   from_rot3.eigen = [](const auto& in) {
     std::vector<M3<T>> R(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) R[i] = mat3_at(in, i);
-    return eigen_loop<T, 4, M3<T>, Q<T>>(
+    return aos_loop<T, 4, M3<T>, Q<T>>(
         std::move(R), [](const M3<T>& m) { return Q<T>(m); },
         [](auto& out, std::size_t i, const Q<T>& q) { put_quat(out, i, q, true); });
   };
@@ -231,7 +209,7 @@ void register_conversions() {
   from_rotvec.eigen = [](const auto& in) {
     std::vector<V3<T>> phi(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) phi[i] = vec3_at(in, i);
-    return eigen_loop<T, 4, V3<T>, Q<T>>(
+    return aos_loop<T, 4, V3<T>, Q<T>>(
         std::move(phi),
         [](const V3<T>& p) {
           const T t = p.norm();
@@ -249,7 +227,7 @@ void register_conversions() {
     put_vec3(out, i, reference::quat_to_rotvec<T>(vec4_at(in, i)));
   });
   to_rotvec.eigen = [](const auto& in) {
-    return eigen_loop<T, 3, Q<T>, V3<T>>(
+    return aos_loop<T, 3, Q<T>, V3<T>>(
         aos_quat(in),
         [](const Q<T>& q) {
           const Eigen::AngleAxis<T> aa(q);
@@ -285,7 +263,7 @@ void register_conversions() {
     };
     std::vector<pair_t> x(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) x[i] = {quat_at(in, i), quat_at(in, i, 4), in(i, 8)};
-    return eigen_loop<T, 4, pair_t, Q<T>>(
+    return aos_loop<T, 4, pair_t, Q<T>>(
         std::move(x), [](const pair_t& p) { return p.a.slerp(p.t, p.b); },
         [](auto& out, std::size_t i, const Q<T>& q) { put_quat(out, i, q); });
   };

@@ -77,6 +77,14 @@ Eigen::Matrix<T, 3, 3> mat3_at(const soa_batch<T, K>& b, std::size_t i, std::siz
   return M;
 }
 template <class T, std::size_t K>
+Eigen::Matrix<T, 4, 1> vec4_at(const soa_batch<T, K>& b, std::size_t i, std::size_t first = 0) {
+  return {b(i, first), b(i, first + 1), b(i, first + 2), b(i, first + 3)};
+}
+template <class T, std::size_t K>
+void put_vec4(soa_batch<T, K>& b, std::size_t i, const Eigen::Matrix<T, 4, 1>& v) {
+  for (int k = 0; k < 4; ++k) b(i, k) = v(k);
+}
+template <class T, std::size_t K>
 void put_vec3(soa_batch<T, K>& b, std::size_t i, const Eigen::Matrix<T, 3, 1>& v) {
   for (int k = 0; k < 3; ++k) b(i, k) = v(k);
 }
