@@ -3,6 +3,7 @@
 //   xyz: R = Rx(phi) Ry(theta) Rz(psi),   angles (phi, theta, psi)
 //   zyx: R = Rz(alpha) Ry(beta) Rx(gamma), angles (alpha, beta, gamma)
 #include "quat/half_angles.hpp"
+#include "simd/atan2.hpp"
 
 namespace rigidbatch::detail {
 
@@ -62,9 +63,9 @@ RB_KERNEL void rot3_to_euler_xyz(const B* R, B* e) {
   const B c = select(lock, B(1), R[0] * inv);   // cos(psi)
   const B s = select(lock, B(0), -R[1] * inv);  // sin(psi)
   const B poison = nonfinite_poison(R, 9);
-  e[0] = atan2(fma(R[6], s, R[7] * c), fma(R[3], s, R[4] * c)) + poison;
-  e[1] = atan2(R[2], h) + poison;
-  e[2] = select(lock, B(0), atan2(-R[1], R[0])) + poison;
+  e[0] = fast_atan2(fma(R[6], s, R[7] * c), fma(R[3], s, R[4] * c)) + poison;
+  e[1] = fast_atan2(R[2], h) + poison;
+  e[2] = select(lock, B(0), fast_atan2(-R[1], R[0])) + poison;
 }
 
 // The same for zyx: gamma from r21, r22 (= cos(beta) (sin, cos) gamma), then R Rx(gamma)^T.
@@ -77,9 +78,9 @@ RB_KERNEL void rot3_to_euler_zyx(const B* R, B* e) {
   const B c = select(lock, B(1), R[8] * inv);  // cos(gamma)
   const B s = select(lock, B(0), R[7] * inv);  // sin(gamma)
   const B poison = nonfinite_poison(R, 9);
-  e[0] = atan2(fms(R[2], s, R[1] * c), fms(R[4], c, R[5] * s)) + poison;
-  e[1] = atan2(-R[6], h) + poison;
-  e[2] = select(lock, B(0), atan2(R[7], R[8])) + poison;
+  e[0] = fast_atan2(fms(R[2], s, R[1] * c), fms(R[4], c, R[5] * s)) + poison;
+  e[1] = fast_atan2(-R[6], h) + poison;
+  e[2] = select(lock, B(0), fast_atan2(R[7], R[8])) + poison;
 }
 
 }  // namespace rigidbatch::detail

@@ -1,6 +1,7 @@
 #pragma once
 // Register kernel: spherical linear interpolation between unit quaternions.
 #include "quat/half_angles.hpp"
+#include "simd/atan2.hpp"
 
 namespace rigidbatch::detail {
 
@@ -31,7 +32,7 @@ RB_KERNEL void quat_slerp(const B* q0, const B* q1, const B& t, B* q) {
     p2 = fma(dp, dp, p2);
   }
   const B nm = sqrt(m2), np = sqrt(p2);
-  const B half = atan2(nm, np);
+  const B half = fast_atan2(nm, np);
   const B a = half + half;
   // |q0 - q1'|^2 + |q0 + q1'|^2 = 4 for unit inputs: sin a and cos a from the same two norms.
   const B inv4 = B(1) / (m2 + p2);

@@ -1,86 +1,23 @@
 #pragma once
 // Register kernel: theta / |v| for a quaternion (w, v) of any positive scale, with one division.
-#include <cstddef>
-
-#include "simd/math.hpp"
-#include "simd/series.hpp"
+#include "simd/atan2.hpp"
 
 namespace rigidbatch::detail {
 
-// (-1)^k / (2k + 1): atan(r) / r as a series in s = r^2.
-template <class T, std::size_t N>
-struct atan_series {
-  T c[N];
-  constexpr atan_series() : c() {
-    for (std::size_t k = 0; k < N; ++k) c[k] = static_cast<T>((k % 2 ? -1.0L : 1.0L) / (2 * k + 1));
-  }
-};
-// For r <= tan(pi/16) (s <= 0.0396) the first dropped term is below 1e-8 (float) / 1e-18 (double).
-template <class T> struct atan_terms;
-template <> struct atan_terms<float> { static constexpr std::size_t n = 5; };
-template <> struct atan_terms<double> { static constexpr std::size_t n = 12; };
-
-// A rotation of the plane by a fixed angle pi/k, its cos/sin rounded to T; `angle` is the exact
-// angle of the rounded pair, so rotating and adding it back loses nothing. Vectors whose angle is
-// above pi/k (tan_step = tan(pi/k)) get rotated.
-template <class T>
-struct plane_rotation {
-  T c, s, tan_step, angle_hi, angle_lo;
-};
-template <class T>
-constexpr plane_rotation<T> rotation_by_pi_over(int k) {
-  // cos, sin and tan of pi/k for k = 8 and 16, and the angle atan2(sin_T, cos_T) in long double.
-  const long double c = k == 8 ? 0.92387953251128675612818L : 0.98078528040323044912618L;
-  const long double s = k == 8 ? 0.38268343236508977172846L : 0.19509032201612826784829L;
-  const long double t = k == 8 ? 0.41421356237309504880169L : 0.19891236737965800691159L;
-  const T cT = static_cast<T>(c), sT = static_cast<T>(s);
-  // atan2(sT, cT) = pi/k + (sT c - cT s) / (cT c + sT s) to first order, which is exact enough:
-  // the pair is within an ulp of the true one, so the correction is ~1e-16 and its own error ~1e-32.
-  const long double pi = 3.141592653589793238462643383279502884L;
-  const long double exact = pi / k + (static_cast<long double>(sT) * c - static_cast<long double>(cT) * s) /
-                                         (static_cast<long double>(cT) * c + static_cast<long double>(sT) * s);
-  const T hi = static_cast<T>(exact);
-  return {cT, sT, static_cast<T>(t), hi, static_cast<T>(exact - static_cast<long double>(hi))};
-}
-
 // For n = |v| >= 0 and w >= 0: 2 atan2(n, w) / n, the factor that turns v into the rotation
-// vector, and 2 / w (its limit) where n = 0. The angle of (w, n) is folded into [0, pi/4], then
-// reduced by fixed rotations of the vector (by pi/8, then pi/16, each where it is above that),
-// leaving atan of a ratio below tan(pi/16), a short series. The ratio and 1/n share one
-// division: 1/(x n). No catastrophic cancellation: every rotation and offset is exact or carried
-// in two parts.
+// vector, and 2 / w (its limit) where n = 0. The angle is reduced as in fast_atan2, and the ratio
+// there and 1/n share one division: 1/(x n).
 template <class B>
 RB_KERNEL B rotvec_factor(const B& n, const B& w) {
   using T = typename B::value_type;
-  static constexpr atan_series<T, atan_terms<T>::n> series{};
-  static constexpr plane_rotation<T> r8 = rotation_by_pi_over<T>(8);
-  static constexpr plane_rotation<T> r16 = rotation_by_pi_over<T>(16);
-  constexpr long double pio2 = 1.5707963267948966192313L;
-  constexpr T pio2_hi = static_cast<T>(pio2);
-  constexpr T pio2_lo = static_cast<T>(pio2 - static_cast<long double>(pio2_hi));
-
   const auto steep = n > w;  // angle above pi/4: work with the complement
-  B x = max(n, w), y = min(n, w);
-  B offset_hi(T(0)), offset_lo(T(0));
-  auto rotate = [&](const plane_rotation<T>& r) {
-    const auto above = y > B(r.tan_step) * x;
-    const B x1 = fma(x, B(r.c), y * B(r.s));
-    const B y1 = fms(y, B(r.c), x * B(r.s));
-    x = select(above, x1, x);
-    y = select(above, y1, y);
-    offset_hi += select(above, B(r.angle_hi), B(T(0)));
-    offset_lo += select(above, B(r.angle_lo), B(T(0)));
-  };
-  rotate(r8);
-  rotate(r16);
-
+  const octant_reduction<B> o = reduce_octant(max(n, w), min(n, w));
   const auto zero = n == B(T(0));
   const B n_safe = select(zero, B(T(1)), n);
-  const B inv = B(T(1)) / (x * n_safe);
-  const B r = y * n_safe * inv;                   // tan of the remaining angle, <= tan(pi/16)
-  const B beta = offset_hi + fma(r, horner(series, r * r), offset_lo);  // atan2(min, max)
-  const B alpha = select(steep, (B(pio2_hi) - beta) + B(pio2_lo), beta);        // atan2(n, w)
-  return select(zero, B(T(2)) * inv, B(T(2)) * alpha * x * inv);
+  const B inv = B(T(1)) / (o.x * n_safe);
+  const B r = o.y * n_safe * inv;  // tan of the remaining angle, <= tan(pi/16)
+  const B alpha = unfold_octant(small_atan_plus(r, o.offset_hi, o.offset_lo), steep);  // atan2(n, w)
+  return select(zero, B(T(2)) * inv, B(T(2)) * alpha * o.x * inv);
 }
 
 }  // namespace rigidbatch::detail
