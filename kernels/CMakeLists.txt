@@ -30,7 +30,11 @@ foreach(FAMILY IN LISTS RIGIDBATCH_FAMILIES)
     set(isa_options ${RIGIDBATCH_FLAGS_${ISA}} -O2 -fvect-cost-model=dynamic -fno-lto)
     if(RIGIDBATCH_SANITIZE)
       # Sanitizer instrumentation makes GCC 12 see xsimd's rem_pio2 arrays as maybe-uninitialized.
-      list(APPEND isa_options -Wno-maybe-uninitialized)
+      # AddressSanitizer's stack instrumentation of the fully inlined kernels takes GCC ~5 minutes
+      # per ISA object; without it (8 s) every access to the batches themselves, which live on the
+      # heap, is still checked.
+      list(APPEND isa_options -Wno-maybe-uninitialized --param=asan-stack=0
+           -fno-sanitize-address-use-after-scope)
     endif()
     set_source_files_properties(${tu} PROPERTIES COMPILE_OPTIONS "${isa_options}")
     list(APPEND isa_sources ${tu})

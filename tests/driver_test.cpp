@@ -14,14 +14,6 @@ namespace {
 class Driver : public IsaTest {};
 RIGIDBATCH_INSTANTIATE_FOR_EVERY_ISA(Driver);
 
-template <class T, std::size_t K>
-bool bit_identical(const soa_batch<T, K>& a, const soa_batch<T, K>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t k = 0; k < K; ++k)
-    if (std::memcmp(a.plane(k), b.plane(k), a.size() * sizeof(T)) != 0) return false;
-  return true;
-}
-
 template <class T>
 void check_thread_counts() {
   // Large and odd: many chunks, a partial last chunk, and a tail inside it.

@@ -35,7 +35,7 @@ void check_interleaved(const std::string& isa) {
       vec3_batch<T> back(n);
       vec3_from_interleaved(aos.data(), n, back, stride);
       for (std::size_t k = 0; k < 3; ++k)
-        ASSERT_EQ(std::memcmp(back.plane(k), p.plane(k), n * sizeof(T)), 0) << "stride " << stride << " n " << n;
+        ASSERT_TRUE(same_bits(back.plane(k), p.plane(k), n)) << "stride " << stride << " n " << n;
     }
   }
 }
@@ -54,7 +54,7 @@ void check_eigen(const std::string& isa) {
       for (int k = 0; k < 9; ++k) ASSERT_EQ(m[i](k / 3, k % 3), R(i, k)) << "element " << i;
     rot3_batch<T> back(n);
     rot3_from_eigen<T>(m.data(), n, back);
-    for (std::size_t k = 0; k < 9; ++k) ASSERT_EQ(std::memcmp(back.plane(k), R.plane(k), n * sizeof(T)), 0);
+    for (std::size_t k = 0; k < 9; ++k) ASSERT_TRUE(same_bits(back.plane(k), R.plane(k), n));
 
     std::vector<T> rows(9 * n);
     rot3_to_row_major(R, rows.data());
@@ -62,7 +62,7 @@ void check_eigen(const std::string& isa) {
       for (int k = 0; k < 9; ++k) ASSERT_EQ(rows[9 * i + k], R(i, k));
     rot3_batch<T> back_rows(n);
     rot3_from_row_major(rows.data(), n, back_rows);
-    for (std::size_t k = 0; k < 9; ++k) ASSERT_EQ(std::memcmp(back_rows.plane(k), R.plane(k), n * sizeof(T)), 0);
+    for (std::size_t k = 0; k < 9; ++k) ASSERT_TRUE(same_bits(back_rows.plane(k), R.plane(k), n));
 
     const auto p = random_points<T>(n, 10, 50 + n);
     cloud3<T> P(3, static_cast<Eigen::Index>(n));
@@ -71,7 +71,7 @@ void check_eigen(const std::string& isa) {
       for (int k = 0; k < 3; ++k) ASSERT_EQ(P(k, static_cast<Eigen::Index>(i)), p(i, k));
     vec3_batch<T> q(n);
     vec3_from_eigen<T>(P, q);
-    for (std::size_t k = 0; k < 3; ++k) ASSERT_EQ(std::memcmp(q.plane(k), p.plane(k), n * sizeof(T)), 0);
+    for (std::size_t k = 0; k < 3; ++k) ASSERT_TRUE(same_bits(q.plane(k), p.plane(k), n));
   }
 }
 TEST_P(Layout, EigenRoundTripsExactly) {

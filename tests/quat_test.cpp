@@ -464,7 +464,7 @@ void check_layouts(const std::string& isa) {
       quat_batch<T> back(n);
       quat_from_xyzw(aos.data(), n, back, stride);
       for (std::size_t k = 0; k < 4; ++k)
-        ASSERT_EQ(std::memcmp(back.plane(k), q.plane(k), n * sizeof(T)), 0) << "stride " << stride << " n " << n;
+        ASSERT_TRUE(same_bits(back.plane(k), q.plane(k), n)) << "stride " << stride << " n " << n;
     }
   }
   // Outputs past 8 MiB take the streaming-store path (whole lines per plane, then the odd tail).
@@ -479,7 +479,7 @@ void check_layouts(const std::string& isa) {
       for (std::size_t k = 0; k < 4; ++k) ASSERT_EQ(aos[4 * i + k], q(i, (k + 1) % 4)) << "streamed out, element " << i;
     quat_batch<T> back(n);
     quat_from_xyzw(aos.data(), n, back);
-    for (std::size_t k = 0; k < 4; ++k) ASSERT_EQ(std::memcmp(back.plane(k), q.plane(k), n * sizeof(T)), 0) << "streamed in";
+    for (std::size_t k = 0; k < 4; ++k) ASSERT_TRUE(same_bits(back.plane(k), q.plane(k), n)) << "streamed in";
   }
   for (std::size_t n : driver_sizes<T>(isa)) {
     const auto q = to_batch<T>(scaled_quaternions(n, 40 + n));
@@ -493,7 +493,7 @@ void check_layouts(const std::string& isa) {
     }
     quat_batch<T> back(n);
     quat_from_eigen(e.data(), n, back);
-    for (std::size_t k = 0; k < 4; ++k) ASSERT_EQ(std::memcmp(back.plane(k), q.plane(k), n * sizeof(T)), 0);
+    for (std::size_t k = 0; k < 4; ++k) ASSERT_TRUE(same_bits(back.plane(k), q.plane(k), n));
   }
 }
 TEST_P(Quat, LayoutsRoundTripExactly) {

@@ -120,7 +120,9 @@ constexpr std::size_t staging_tile() {
 // xyz structs of S scalars (packed xyz: 3, 16-byte points: 4) to and from three SoA rows. With S
 // a constant the compiler vectorises these with permutes: the general strided loops below run
 // element by element and cost several times the kernel itself.
-template <std::size_t S, class T>
+// Like everything compiled per ISA, these are templates on the arch, so that each ISA object has
+// its own copy (tests/objects/isa_weak_symbols_are_private.sh).
+template <class Arch, std::size_t S, class T>
 void gather_xyz(const T* p, std::size_t m, T* x, T* y, T* z) {
   for (std::size_t j = 0; j < m; ++j) {
     x[j] = p[S * j];
@@ -128,7 +130,7 @@ void gather_xyz(const T* p, std::size_t m, T* x, T* y, T* z) {
     z[j] = p[S * j + 2];
   }
 }
-template <std::size_t S, class T>
+template <class Arch, std::size_t S, class T>
 void scatter_xyz(const T* x, const T* y, const T* z, std::size_t m, T* p) {
   for (std::size_t j = 0; j < m; ++j) {
     p[S * j] = x[j];
@@ -151,7 +153,7 @@ void copy_streaming(const T* src, std::size_t count, T* dst) {
 
 // The stride of a side whose planes are x, y, z of one array of structs of 3 or 4 scalars
 // (plane k at base + k, all with one stride), else 0.
-template <class P>
+template <class Arch, class P>
 std::size_t xyz_struct_stride(P const* planes, const std::size_t* strides, std::size_t count) {
   if (count != 3 || !strides) return 0;
   const std::size_t s = strides[0];
@@ -172,8 +174,8 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
   T* dst[at_least_one<NO>];
   auto in_stride = [&](std::size_t k) { return a.in_stride ? a.in_stride[k] : 1; };
   auto out_stride = [&](std::size_t k) { return a.out_stride ? a.out_stride[k] : 1; };
-  const std::size_t in_xyz = xyz_struct_stride(a.in, a.in_stride, NI);
-  const std::size_t out_xyz = xyz_struct_stride(a.out, a.out_stride, NO);
+  const std::size_t in_xyz = xyz_struct_stride<Arch>(a.in, a.in_stride, NI);
+  const std::size_t out_xyz = xyz_struct_stride<Arch>(a.out, a.out_stride, NO);
   // Packed xyz output of a large call: interleaved in L1 first, then streamed out whole.
   alignas(64) T aos_tile[3 * tile];
 
@@ -189,8 +191,8 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
         const std::size_t bytes = std::min(tile, n - first - tile) * in_xyz * sizeof(T);
         for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(next + b);
       }
-      if (in_xyz == 3) gather_xyz<3>(p, m, in_tile[0], in_tile[1 % NI], in_tile[2 % NI]);
-      else gather_xyz<4>(p, m, in_tile[0], in_tile[1 % NI], in_tile[2 % NI]);
+      if (in_xyz == 3) gather_xyz<Arch, 3>(p, m, in_tile[0], in_tile[1 % NI], in_tile[2 % NI]);
+      else gather_xyz<Arch, 4>(p, m, in_tile[0], in_tile[1 % NI], in_tile[2 % NI]);
       for (std::size_t k = 0; k < NI; ++k) src[k] = in_tile[k];
     } else {
       for (std::size_t k = 0; k < NI; ++k) {
@@ -210,12 +212,12 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
     if (out_xyz) {
       T* p = a.out[0] + first * out_xyz;
       if (a.stream && out_xyz == 3) {
-        scatter_xyz<3>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, aos_tile);
+        scatter_xyz<Arch, 3>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, aos_tile);
         copy_streaming<Arch>(aos_tile, 3 * m, p);
       } else if (out_xyz == 3) {
-        scatter_xyz<3>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, p);
+        scatter_xyz<Arch, 3>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, p);
       } else {
-        scatter_xyz<4>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, p);
+        scatter_xyz<Arch, 4>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, p);
       }
       continue;
     }

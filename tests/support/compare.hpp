@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -71,6 +72,20 @@ ld relative_to_norm(const values<K>& v, std::size_t first = 0, std::size_t count
   ld n2 = 0;
   for (std::size_t k = first; k < first + count; ++k) n2 += v[k] * v[k];
   return std::max(ld(1), std::sqrt(n2));
+}
+
+// The first n scalars of two planes hold the same bits (memcmp with n = 0 may not be given the
+// null planes of empty batches).
+template <class T>
+bool same_bits(const T* a, const T* b, std::size_t n) {
+  return n == 0 || std::memcmp(a, b, n * sizeof(T)) == 0;
+}
+template <class T, std::size_t K>
+bool bit_identical(const soa_batch<T, K>& a, const soa_batch<T, K>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < K; ++k)
+    if (!same_bits(a.plane(k), b.plane(k), a.size())) return false;
+  return true;
 }
 
 // Per-type bound. DESIGN.md §4: unit-scale outputs within 1e-6 (float) and 2e-15 (double).
