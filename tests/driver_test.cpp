@@ -1,7 +1,9 @@
 // The shared driver: results independent of thread count and chunking, in-place use, tails.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <string>
 
 #include "rigidbatch/dispatch.hpp"
 #include "rigidbatch/so3.hpp"
@@ -133,6 +135,40 @@ void check_in_place() {
 TEST_P(Driver, InPlaceUseGivesTheSameResult) {
   check_in_place<float>();
   check_in_place<double>();
+}
+
+// The kernels' fused multiply-adds are the ones written, on every ISA that has them (xsimd 8.1's
+// AVX-512 fma is a plain x * y + z that the compiler may fuse around the other product), and a
+// separate multiply and add where there is no FMA: so3_apply is fma(R0, x, fma(R1, y, R2 * z)).
+template <class T>
+void check_fma_order(const std::string& isa) {
+  const bool fused = isa == "avx2" || isa == "avx512";
+  const std::size_t n = 4099;
+  const auto R = random_rotations<T>(1, 31);
+  const auto p = random_points<T>(n, 1e3, 32);
+  T A[9];
+  for (int k = 0; k < 9; ++k) A[k] = R(0, k);
+  vec3_batch<T> q(n);
+  so3_apply(A, p, q);
+  std::size_t differs_from_unfused = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int r = 0; r < 3; ++r) {
+      const T x = p(i, 0), y = p(i, 1), z = p(i, 2);
+      const T a = A[3 * r], b = A[3 * r + 1], c = A[3 * r + 2];
+      const T want_fused = std::fma(a, x, std::fma(b, y, c * z));
+      volatile T cz = c * z, by = b * y, ax = a * x;  // each product rounded on its own
+      volatile T inner = by + cz;
+      const T want_unfused = ax + inner;
+      const T want = fused ? want_fused : want_unfused;
+      ASSERT_TRUE(std::memcmp(&q(i, r), &want, sizeof(T)) == 0) << isa << " point " << i << " row " << r;
+      differs_from_unfused += want_fused != want_unfused;
+    }
+  // The check can tell the orders apart: on random data many results differ in the last bit.
+  EXPECT_GT(differs_from_unfused, n / 10);
+}
+TEST_P(Driver, FusedMultiplyAddsAreTheOnesWritten) {
+  check_fma_order<float>(GetParam());
+  check_fma_order<double>(GetParam());
 }
 
 }  // namespace

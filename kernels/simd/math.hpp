@@ -1,7 +1,10 @@
 #pragma once
 // Arithmetic the register kernels share. Everything is a template on the register type, so each
 // ISA gets its own copy (a non-template inline function here would be an ODR hazard).
+#include <immintrin.h>
+
 #include <cstddef>
+#include <type_traits>
 
 #include <xsimd/xsimd.hpp>
 
@@ -24,6 +27,45 @@ using xsimd::min;
 using xsimd::select;
 using xsimd::sincos;
 using xsimd::sqrt;
+
+// xsimd 8.1 has no fused multiply-add kernels for AVX-512: its fma(x, y, z) there is the generic
+// x * y + z, left to the compiler's contraction, which fuses but may round the other product:
+// GCC turned fma(a, b, c * d) into fma(c, d, a * b). These overloads, more specialised than
+// xsimd's, make every fma the one written, as on AVX2.
+template <class A>
+using if_avx512 = std::enable_if_t<std::is_base_of_v<xsimd::avx512f, A>, int>;
+template <class A, if_avx512<A> = 0>
+RB_KERNEL xsimd::batch<float, A> fma(const xsimd::batch<float, A>& x, const xsimd::batch<float, A>& y,
+                                     const xsimd::batch<float, A>& z) {
+  return _mm512_fmadd_ps(x, y, z);
+}
+template <class A, if_avx512<A> = 0>
+RB_KERNEL xsimd::batch<double, A> fma(const xsimd::batch<double, A>& x, const xsimd::batch<double, A>& y,
+                                      const xsimd::batch<double, A>& z) {
+  return _mm512_fmadd_pd(x, y, z);
+}
+// x * y - z
+template <class A, if_avx512<A> = 0>
+RB_KERNEL xsimd::batch<float, A> fms(const xsimd::batch<float, A>& x, const xsimd::batch<float, A>& y,
+                                     const xsimd::batch<float, A>& z) {
+  return _mm512_fmsub_ps(x, y, z);
+}
+template <class A, if_avx512<A> = 0>
+RB_KERNEL xsimd::batch<double, A> fms(const xsimd::batch<double, A>& x, const xsimd::batch<double, A>& y,
+                                      const xsimd::batch<double, A>& z) {
+  return _mm512_fmsub_pd(x, y, z);
+}
+// z - x * y
+template <class A, if_avx512<A> = 0>
+RB_KERNEL xsimd::batch<float, A> fnma(const xsimd::batch<float, A>& x, const xsimd::batch<float, A>& y,
+                                      const xsimd::batch<float, A>& z) {
+  return _mm512_fnmadd_ps(x, y, z);
+}
+template <class A, if_avx512<A> = 0>
+RB_KERNEL xsimd::batch<double, A> fnma(const xsimd::batch<double, A>& x, const xsimd::batch<double, A>& y,
+                                       const xsimd::batch<double, A>& z) {
+  return _mm512_fnmadd_pd(x, y, z);
+}
 
 // x*x + y*y + z*z.
 template <class B>
