@@ -40,7 +40,9 @@ void run_parallel(kernel_fn<T> fn, const batch_args<T>& args, std::size_t n_in, 
     T* out_c[max_planes];
     for (std::size_t k = 0; k < n_in; ++k) in_c[k] = args.in[k] + first * (args.in_stride ? args.in_stride[k] : 1);
     for (std::size_t k = 0; k < n_out; ++k) out_c[k] = args.out[k] + first * (args.out_stride ? args.out_stride[k] : 1);
-    const batch_args<T> chunk{in_c, args.in_stride, args.uniform, out_c, args.out_stride};
+    // Chunks start at multiples of parallel_chunk elements, which keeps aligned planes aligned for
+    // streaming stores; each thread fences its own before the region's closing barrier.
+    const batch_args<T> chunk{in_c, args.in_stride, args.uniform, out_c, args.out_stride, args.stream};
     fn(chunk, count);
   }
 }
