@@ -2,6 +2,8 @@
 // pose or rotation: bit-identical to the SoA kernels, in place, padding untouched, on every ISA.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <new>
 #include <vector>
@@ -103,12 +105,76 @@ void check_eigen_cloud() {
   vec3_batch<T> rotated(n);
   so3_apply(R, want, rotated);
   for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) ASSERT_EQ(Q(k, static_cast<Eigen::Index>(i)), rotated(i, k));
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(Q(k, static_cast<Eigen::Index>(i)), rotated(i, k)) << i << " " << k << " " << sizeof(T);
 }
 TEST_P(Cloud, EigenCloudsMatchSoaBitForBit) {
   check_eigen_cloud<float>();
   check_eigen_cloud<double>();
 }
+// Large clouds at every scalar offset from a 64-byte boundary: the driver streams from the first
+// register-aligned struct on, and everything before it goes through the staged path.
+template <class T>
+void check_misaligned_large_cloud(std::size_t stride) {
+  T g[12];
+  pose12(g, 95);
+  const std::size_t n = (std::size_t(1) << 20) + 7;
+  const auto p = random_points<T>(n, 10, 96);
+  vec3_batch<T> want(n);
+  se3_transform_points(g, p, want);
+  std::vector<T> in(n * stride + 16), out(n * stride + 16);
+  for (std::size_t offset : {std::size_t(1), std::size_t(2), std::size_t(3)}) {
+    T* pi = in.data() + offset;
+    T* po = out.data() + offset;
+    vec3_to_interleaved(p, pi, stride);
+    se3_transform_points(g, pi, po, n, stride);
+    se3_transform_points(g, pi, pi, n, stride);  // in place
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < 3; ++k) {
+        ASSERT_EQ(po[i * stride + k], want(i, k)) << "offset " << offset << " stride " << stride << " point " << i;
+        ASSERT_EQ(pi[i * stride + k], want(i, k)) << "in place, offset " << offset << " point " << i;
+      }
+  }
+}
+TEST_P(Cloud, LargeMisalignedCloudsMatchSoa) {
+  for (std::size_t stride : {std::size_t(3), std::size_t(4)}) {
+    check_misaligned_large_cloud<float>(stride);
+    check_misaligned_large_cloud<double>(stride);
+  }
+}
+
+// A NaN or Inf in one point (or NaN in a point's padding) changes no other point: clouds are
+// computed in their own layout, where a register holds parts of neighbouring points.
+template <class T>
+void check_nonfinite_isolation(const std::string& isa) {
+  T g[12];
+  pose12(g, 97);
+  const std::size_t n = 3 * register_width<T>(isa) + 41;
+  const auto p = random_points<T>(n, 10, 98);
+  vec3_batch<T> want(n);
+  se3_transform_points(g, p, want);
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  for (std::size_t stride : {std::size_t(3), std::size_t(4)}) {
+    for (std::size_t bad = 0; bad < n; bad += 5) {
+      std::vector<T> in(n * stride, nan), out(n * stride, T(0));
+      vec3_to_interleaved(p, in.data(), stride);  // padding stays NaN
+      in[bad * stride + bad % 3] = bad % 2 ? nan : inf;
+      se3_transform_points(g, in.data(), out.data(), n, stride);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i == bad) {
+          for (std::size_t k = 0; k < 3; ++k) EXPECT_FALSE(std::isfinite(out[i * stride + k])) << "bad point " << i;
+          continue;
+        }
+        for (std::size_t k = 0; k < 3; ++k)
+          ASSERT_EQ(out[i * stride + k], want(i, k)) << "stride " << stride << " bad " << bad << " point " << i;
+      }
+    }
+  }
+}
+TEST_P(Cloud, NonFinitePointsDoNotLeakIntoNeighbours) {
+  check_nonfinite_isolation<float>(GetParam());
+  check_nonfinite_isolation<double>(GetParam());
+}
+
 
 TEST(CloudArguments, BadCallsAreErrors) {
   float g[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};

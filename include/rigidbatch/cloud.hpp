@@ -1,10 +1,12 @@
 #pragma once
 // Transforming point clouds stored as arrays of structs, one pose (or rotation) for the whole
 // cloud: packed xyz (stride 3: Eigen::Matrix3Xf, std::vector<Eigen::Vector3f>, raw float[3n])
-// or 16-byte points (stride 4: PCL's PointXYZ, Open3D's padded tensors). Points go through the
-// driver's staged path, L1-sized SoA tiles, so the results are bit-identical to the SoA
-// overloads in rigidbatch/se3.hpp and rigidbatch/so3.hpp. q may be p (in place); padding is
-// neither read nor written. rigidbatch/eigen.hpp has the 3xN Eigen form.
+// or 16-byte points (stride 4: PCL's PointXYZ, Open3D's padded tensors). Packed xyz, and 16-byte
+// points on AVX2 and AVX-512, are computed in their own layout (no copies); other strides go
+// through L1-sized SoA tiles. Either way the results are bit-identical to the SoA overloads in
+// rigidbatch/se3.hpp and rigidbatch/so3.hpp, and a NaN or Inf in one point (or in its padding)
+// changes no other point. q may be p (in place); padding is never written. rigidbatch/eigen.hpp
+// has the 3xN Eigen form.
 #include <cstddef>
 
 namespace rigidbatch {

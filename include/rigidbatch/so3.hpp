@@ -45,7 +45,7 @@ void so3_apply(const float (&R)[9], const_vec3_view<float> p, vec3_view<float> q
 void so3_apply(const double (&R)[9], const_vec3_view<double> p, vec3_view<double> q);
 // q = R p for a cloud of n points stored as structs of `stride` scalars, x y z first: packed xyz
 // (3; Eigen::Matrix3Xf) or 16-byte points (4; PCL PointXYZ). q may be p (in place); padding is
-// neither read nor written. Bit-identical to the SoA overload.
+// never written. Bit-identical to the SoA overload (see rigidbatch/cloud.hpp).
 void so3_apply(const float (&R)[9], const float* p, float* q, std::size_t n, std::size_t stride = 3);
 void so3_apply(const double (&R)[9], const double* p, double* q, std::size_t n, std::size_t stride = 3);
 

@@ -123,10 +123,10 @@ void checked_call(const char* function, kernel_fn<T> kernel_table<T>::*entry,
     }
   // Streaming stores pay off once the output is well beyond the caches: the lines they skip
   // reading would be evicted unused anyway.
-  // Contiguous planes must all be 64-byte aligned; an array-of-structs output (which the driver
-  // streams out in whole tiles) needs its first plane, the start of the array, aligned.
+  // Contiguous planes must all be 64-byte aligned. An array-of-structs output is left to the
+  // driver, which streams from wherever its stores become register-aligned.
   bool stream = n * n_out * sizeof(T) >= streaming_threshold_bytes;
-  for (std::size_t k = 0; k < (strided_out ? 1 : n_out) && stream; ++k)
+  for (std::size_t k = 0; k < n_out && stream && !strided_out; ++k)
     stream = reinterpret_cast<std::uintptr_t>(out_planes[k]) % 64 == 0;
   const batch_args<T> args{in_planes, strided_in ? in_strides : nullptr, uniform, out_planes,
                            strided_out ? out_strides : nullptr, stream};

@@ -9,8 +9,8 @@ namespace rigidbatch::detail {
 // fast path. Strides other than 1 are array-of-structs layouts: interleaved xyz (stride 3),
 // 16-byte points (4), arrays of Eigen matrices (9, 16, ...). uniform: scalars shared by every
 // element (null when the operation has none).
-// stream: write outputs with non-temporal stores (only set for large calls whose output planes
-// are contiguous and 64-byte aligned).
+// stream: write outputs with non-temporal stores (only set for large calls; contiguous output
+// planes are then 64-byte aligned, array-of-structs outputs are aligned where the driver finds).
 template <class T>
 struct batch_args {
   const T* const* in;

@@ -13,4 +13,11 @@ struct op_shape {
   static constexpr std::size_t inputs = In, outputs = Out, uniforms = Uniform;
 };
 
+// Tag for an operation that maps one xyz point by q = A p + b, with A row-major in uniforms 0-8
+// and b in uniforms 9-11 (b = -0, the exact additive identity, when there are only 9), computed
+// lane by lane as fma(A[c][0], x, fma(A[c][1], y, fma(A[c][2], z, b[c]))). The driver runs arrays
+// of xyz structs through such an operation in their own layout (driver/affine_structs.hpp),
+// bit-identical to the SoA kernel.
+struct affine_xyz {};
+
 }  // namespace rigidbatch::detail

@@ -15,12 +15,16 @@
 // stack (gather, run_contiguous on the tile, scatter), so register kernels only ever see SoA.
 // Tiles are whole registers, so staging changes no element's numerics either. A tile is gathered
 // completely before any of it is written back: an AoS output may be its own input (in place).
+// Affine maps of xyz structs (one pose for a cloud) skip the tiles: driver/affine_structs.hpp.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "dispatch/table.hpp"
+#include "driver/affine_structs.hpp"
+#include "driver/op_shape.hpp"
 #include "simd/math.hpp"
 #include "simd/stream_store.hpp"
 
@@ -176,6 +180,10 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
   auto out_stride = [&](std::size_t k) { return a.out_stride ? a.out_stride[k] : 1; };
   const std::size_t in_xyz = xyz_struct_stride<Arch>(a.in, a.in_stride, NI);
   const std::size_t out_xyz = xyz_struct_stride<Arch>(a.out, a.out_stride, NO);
+  // Packed xyz output streams out of an L1 tile when the array starts 64-byte aligned (every tile
+  // then starts register-aligned: tiles are whole registers of structs).
+  const bool stream_xyz =
+      a.stream && out_xyz == 3 && reinterpret_cast<std::uintptr_t>(a.out[0]) % 64 == 0;
   // Packed xyz output of a large call: interleaved in L1 first, then streamed out whole.
   alignas(64) T aos_tile[3 * tile];
 
@@ -211,7 +219,7 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
     run_contiguous<Op, T, Arch>(src, a.uniform, dst, m);
     if (out_xyz) {
       T* p = a.out[0] + first * out_xyz;
-      if (a.stream && out_xyz == 3) {
+      if (stream_xyz) {
         scatter_xyz<Arch, 3>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, aos_tile);
         copy_streaming<Arch>(aos_tile, 3 * m, p);
       } else if (out_xyz == 3) {
@@ -228,15 +236,69 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
       for (std::size_t j = 0; j < m; ++j) p[j * s] = out_tile[k][j];
     }
   }
-  if (a.stream && out_xyz == 3) stream_fence<Arch>();
+  if (stream_xyz) stream_fence<Arch>();
+}
+
+// An affine_xyz operation on one array of xyz structs of S scalars, read and written in place of
+// its layout (driver/affine_structs.hpp). The first struct or more (up to where the output is
+// register-aligned, so that large calls can stream) and the last partial period plus one struct
+// go through the staged path: the direct loads reach two scalars either side of their periods.
+template <class Op, class T, class Arch, std::size_t S>
+void run_affine_structs(const batch_args<T>& a, std::size_t n) {
+  using K = affine_structs<T, Arch, S>;
+  constexpr std::size_t W = K::W;
+  auto staged = [&](std::size_t first, std::size_t count) {
+    if (count == 0) return;
+    const T* in[3];
+    T* out[3];
+    for (std::size_t k = 0; k < 3; ++k) {
+      in[k] = a.in[k] + first * S;
+      out[k] = a.out[k] + first * S;
+    }
+    run_staged<Op, T, Arch>(batch_args<T>{in, a.in_stride, a.uniform, out, a.out_stride, false}, count);
+  };
+  std::size_t head = 1;
+  const bool stream = a.stream && S == 3;
+  if (stream)
+    while (reinterpret_cast<std::uintptr_t>(a.out[0] + head * S) % (W * sizeof(T)) != 0 && head < W) ++head;
+  if (n < head + K::structs + 1) {
+    staged(0, n);
+    return;
+  }
+  const std::size_t periods = (n - head - 1) / K::structs;
+  staged(0, head);
+  const K map(a.uniform, Op::uniforms == 12 ? a.uniform + 9 : nullptr);
+  const T* p = a.in[0] + head * S;
+  T* q = a.out[0] + head * S;
+  if (stream && reinterpret_cast<std::uintptr_t>(q) % (W * sizeof(T)) == 0) {
+    map.template run<true, true>(p, q, periods);
+    stream_fence<Arch>();
+  } else if (a.stream) {
+    map.template run<false, true>(p, q, periods);
+  } else {
+    map.template run<false, false>(p, q, periods);
+  }
+  const std::size_t done = head + periods * K::structs;
+  staged(done, n - done);
 }
 
 template <class Op, class T, class Arch>
 void run_batch(const batch_args<T>& a, std::size_t n) {
-  if (!a.in_stride && !a.out_stride)
+  if (!a.in_stride && !a.out_stride) {
     run_contiguous<Op, T, Arch>(a.in, a.uniform, a.out, n, a.stream);
-  else
-    run_staged<Op, T, Arch>(a, n);
+    return;
+  }
+  if constexpr (std::is_base_of_v<affine_xyz, Op>) {
+    const std::size_t s = xyz_struct_stride<Arch>(a.in, a.in_stride, 3);
+    // Same struct size on both sides, and the output either the input itself or apart from it
+    // (checked_call rejects partial overlap).
+    if (s != 0 && s == xyz_struct_stride<Arch>(a.out, a.out_stride, 3)) {
+      if (s == 3) return run_affine_structs<Op, T, Arch, 3>(a, n);
+      if constexpr (affine_structs<T, Arch, 4>::supported)
+        if (s == 4) return run_affine_structs<Op, T, Arch, 4>(a, n);
+    }
+  }
+  run_staged<Op, T, Arch>(a, n);
 }
 
 }  // namespace rigidbatch::detail

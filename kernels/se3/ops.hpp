@@ -44,8 +44,8 @@ struct se3_transform_points_op : op_shape<15, 3> {
     se3_transform_point(in, in + 12, out);
   }
 };
-// One pose (12 uniforms) for a whole SoA cloud.
-struct se3_transform_points_one_op : op_shape<3, 3, 12> {
+// One pose (12 uniforms) for a whole cloud.
+struct se3_transform_points_one_op : op_shape<3, 3, 12>, affine_xyz {
   template <class B> RB_KERNEL static void apply(const B* in, const B* g, B* out) {
     se3_transform_point(g, in, out);
   }

@@ -23,7 +23,7 @@ struct so3_apply_op : op_shape<12, 3> {
   template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { mat3_apply(in, in + 9, out); }
 };
 // One rotation (uniform) for every point.
-struct so3_apply_one_op : op_shape<3, 3, 9> {
+struct so3_apply_one_op : op_shape<3, 3, 9>, affine_xyz {
   template <class B> RB_KERNEL static void apply(const B* in, const B* R, B* out) { mat3_apply(R, in, out); }
 };
 
