@@ -34,38 +34,22 @@ using xsimd::sqrt;
 // xsimd's, make every fma the one written, as on AVX2.
 template <class A>
 using if_avx512 = std::enable_if_t<std::is_base_of_v<xsimd::avx512f, A>, int>;
-template <class A, if_avx512<A> = 0>
-RB_KERNEL xsimd::batch<float, A> fma(const xsimd::batch<float, A>& x, const xsimd::batch<float, A>& y,
-                                     const xsimd::batch<float, A>& z) {
-  return _mm512_fmadd_ps(x, y, z);
-}
-template <class A, if_avx512<A> = 0>
-RB_KERNEL xsimd::batch<double, A> fma(const xsimd::batch<double, A>& x, const xsimd::batch<double, A>& y,
-                                      const xsimd::batch<double, A>& z) {
-  return _mm512_fmadd_pd(x, y, z);
-}
-// x * y - z
-template <class A, if_avx512<A> = 0>
-RB_KERNEL xsimd::batch<float, A> fms(const xsimd::batch<float, A>& x, const xsimd::batch<float, A>& y,
-                                     const xsimd::batch<float, A>& z) {
-  return _mm512_fmsub_ps(x, y, z);
-}
-template <class A, if_avx512<A> = 0>
-RB_KERNEL xsimd::batch<double, A> fms(const xsimd::batch<double, A>& x, const xsimd::batch<double, A>& y,
-                                      const xsimd::batch<double, A>& z) {
-  return _mm512_fmsub_pd(x, y, z);
-}
-// z - x * y
-template <class A, if_avx512<A> = 0>
-RB_KERNEL xsimd::batch<float, A> fnma(const xsimd::batch<float, A>& x, const xsimd::batch<float, A>& y,
-                                      const xsimd::batch<float, A>& z) {
-  return _mm512_fnmadd_ps(x, y, z);
-}
-template <class A, if_avx512<A> = 0>
-RB_KERNEL xsimd::batch<double, A> fnma(const xsimd::batch<double, A>& x, const xsimd::batch<double, A>& y,
-                                       const xsimd::batch<double, A>& z) {
-  return _mm512_fnmadd_pd(x, y, z);
-}
+#define RB_AVX512_FUSED(name, op_ps, op_pd)                                                         \
+  template <class A, if_avx512<A> = 0>                                                              \
+  RB_KERNEL xsimd::batch<float, A> name(const xsimd::batch<float, A>& x, const xsimd::batch<float, A>& y, \
+                                        const xsimd::batch<float, A>& z) {                          \
+    return op_ps(x, y, z);                                                                          \
+  }                                                                                                 \
+  template <class A, if_avx512<A> = 0>                                                              \
+  RB_KERNEL xsimd::batch<double, A> name(const xsimd::batch<double, A>& x,                          \
+                                         const xsimd::batch<double, A>& y,                          \
+                                         const xsimd::batch<double, A>& z) {                        \
+    return op_pd(x, y, z);                                                                          \
+  }
+RB_AVX512_FUSED(fma, _mm512_fmadd_ps, _mm512_fmadd_pd)    // x * y + z
+RB_AVX512_FUSED(fms, _mm512_fmsub_ps, _mm512_fmsub_pd)    // x * y - z
+RB_AVX512_FUSED(fnma, _mm512_fnmadd_ps, _mm512_fnmadd_pd) // z - x * y
+#undef RB_AVX512_FUSED
 
 // x*x + y*y + z*z.
 template <class B>
