@@ -6,6 +6,7 @@ add_executable(rigidbatch_bench
   ${family_benches}
   support/harness.cpp
   support/summary_reporter.cpp)
-target_include_directories(rigidbatch_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# tests/ for the input builders the benchmarks share with the tests (tests/support/batches.hpp).
+target_include_directories(rigidbatch_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(rigidbatch_bench PRIVATE rigidbatch Eigen3::Eigen benchmark::benchmark
   rigidbatch_warnings)

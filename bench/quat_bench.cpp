@@ -68,7 +68,7 @@ void register_algebra() {
   soa_op<T, 8, 4> mul;
   mul.name = "quat_mul";
   mul.make_input = [](std::size_t n, std::uint64_t s) { return join(random_quats<T>(n, s), random_quats<T>(n, s + 1)); };
-  mul.rigidbatch = [](const auto& in, auto& out) { quat_mul(planes<4>(in, 0), planes<4>(in, 4), out); };
+  mul.rigidbatch = [](const auto& in, auto& out) { quat_mul(components<4>(in, 0), components<4>(in, 4), out); };
   mul.reference = per_element<T, 8, 4>([](const auto& in, auto& out, std::size_t i) {
     put_vec4(out, i, reference::quat_mul<T>(vec4_at(in, i), vec4_at(in, i, 4)));
   });
@@ -121,7 +121,7 @@ void register_algebra() {
   soa_op<T, 7, 3> rotate;
   rotate.name = "quat_rotate";
   rotate.make_input = [](std::size_t n, std::uint64_t s) { return join(random_quats<T>(n, s), random_points<T>(n, s + 1)); };
-  rotate.rigidbatch = [](const auto& in, auto& out) { quat_rotate(planes<4>(in, 0), planes<3>(in, 4), out); };
+  rotate.rigidbatch = [](const auto& in, auto& out) { quat_rotate(components<4>(in, 0), components<3>(in, 4), out); };
   rotate.reference = per_element<T, 7, 3>([](const auto& in, auto& out, std::size_t i) {
     put_vec3(out, i, reference::quat_rotate<T>(vec4_at(in, i), vec3_at(in, i, 4)));
   });
@@ -252,7 +252,7 @@ void register_conversions() {
     }
     return join(q, t);
   };
-  slerp.rigidbatch = [](const auto& in, auto& out) { quat_slerp(planes<4>(in, 0), planes<4>(in, 4), planes<1>(in, 8), out); };
+  slerp.rigidbatch = [](const auto& in, auto& out) { quat_slerp(components<4>(in, 0), components<4>(in, 4), components<1>(in, 8), out); };
   slerp.reference = per_element<T, 9, 4>([](const auto& in, auto& out, std::size_t i) {
     put_vec4(out, i, reference::quat_slerp<T>(vec4_at(in, i), vec4_at(in, i, 4), in(i, 8)));
   });

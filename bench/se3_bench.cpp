@@ -109,7 +109,7 @@ void register_group_ops() {
   soa_op<T, 24, 12> compose;
   compose.name = "se3_compose";
   compose.make_input = two_poses;
-  compose.rigidbatch = [](const auto& in, auto& out) { se3_compose(planes<12>(in, 0), planes<12>(in, 12), out); };
+  compose.rigidbatch = [](const auto& in, auto& out) { se3_compose(components<12>(in, 0), components<12>(in, 12), out); };
   per_element_reference(compose, [](const auto& in, auto& out, std::size_t i) {
     put_pose(out, i, reference::se3_compose<T>(pose_at(in, i), pose_at(in, i, 12)));
   });
@@ -122,7 +122,7 @@ void register_group_ops() {
   soa_op<T, 24, 12> relative;
   relative.name = "se3_relative";
   relative.make_input = two_poses;
-  relative.rigidbatch = [](const auto& in, auto& out) { se3_relative(planes<12>(in, 0), planes<12>(in, 12), out); };
+  relative.rigidbatch = [](const auto& in, auto& out) { se3_relative(components<12>(in, 0), components<12>(in, 12), out); };
   per_element_reference(relative, [](const auto& in, auto& out, std::size_t i) {
     put_pose(out, i, reference::se3_relative<T>(pose_at(in, i), pose_at(in, i, 12)));
   });
@@ -159,7 +159,7 @@ void register_group_ops() {
     return join(two_poses(n, s), t);
   };
   interp.rigidbatch = [](const auto& in, auto& out) {
-    se3_interpolate(planes<12>(in, 0), planes<12>(in, 12), in.plane(24), out);
+    se3_interpolate(components<12>(in, 0), components<12>(in, 12), in.plane(24), out);
   };
   per_element_reference(interp, [](const auto& in, auto& out, std::size_t i) {
     put_pose(out, i, reference::se3_interpolate<T>(pose_at(in, i), pose_at(in, i, 12), in(i, 24)));
@@ -172,7 +172,7 @@ void register_point_ops() {
   soa_op<T, 15, 3> each;
   each.name = "se3_transform_points";
   each.make_input = [](std::size_t n, std::uint64_t s) { return join(random_poses<T>(n, s), random_points<T>(n, s + 3)); };
-  each.rigidbatch = [](const auto& in, auto& out) { se3_transform_points(planes<12>(in, 0), planes<3>(in, 12), out); };
+  each.rigidbatch = [](const auto& in, auto& out) { se3_transform_points(components<12>(in, 0), components<3>(in, 12), out); };
   per_element_reference(each, [](const auto& in, auto& out, std::size_t i) {
     put_vec3(out, i, reference::se3_transform_point<T>(pose_at(in, i), vec3_at(in, i, 12)));
   });
@@ -247,7 +247,7 @@ void register_adjoint_ops() {
   soa_op<T, 18, 6> apply;
   apply.name = "se3_adjoint_apply";
   apply.make_input = pose_twist;
-  apply.rigidbatch = [](const auto& in, auto& out) { se3_adjoint_apply(planes<12>(in, 0), planes<6>(in, 12), out); };
+  apply.rigidbatch = [](const auto& in, auto& out) { se3_adjoint_apply(components<12>(in, 0), components<6>(in, 12), out); };
   per_element_reference(apply, [](const auto& in, auto& out, std::size_t i) {
     put_vec6(out, i, reference::se3_adjoint_apply<T>(pose_at(in, i), vec6_at(in, i, 12)));
   });
@@ -258,7 +258,7 @@ void register_adjoint_ops() {
   inv.name = "se3_adjoint_inverse_apply";
   inv.make_input = pose_twist;
   inv.rigidbatch = [](const auto& in, auto& out) {
-    se3_adjoint_inverse_apply(planes<12>(in, 0), planes<6>(in, 12), out);
+    se3_adjoint_inverse_apply(components<12>(in, 0), components<6>(in, 12), out);
   };
   per_element_reference(inv, [](const auto& in, auto& out, std::size_t i) {
     put_vec6(out, i, reference::se3_adjoint_inverse_apply<T>(pose_at(in, i), vec6_at(in, i, 12)));
@@ -268,7 +268,7 @@ void register_adjoint_ops() {
   soa_op<T, 18, 6> co;
   co.name = "se3_coadjoint_apply";
   co.make_input = pose_twist;
-  co.rigidbatch = [](const auto& in, auto& out) { se3_coadjoint_apply(planes<12>(in, 0), planes<6>(in, 12), out); };
+  co.rigidbatch = [](const auto& in, auto& out) { se3_coadjoint_apply(components<12>(in, 0), components<6>(in, 12), out); };
   per_element_reference(co, [](const auto& in, auto& out, std::size_t i) {
     put_vec6(out, i, reference::se3_coadjoint_apply<T>(pose_at(in, i), vec6_at(in, i, 12)));
   });
@@ -291,7 +291,7 @@ void register_quat_layouts() {
     }
     return join(random_points<T>(n, s + 1), q);
   };
-  from.rigidbatch = [](const auto& in, auto& out) { pose_from_translation_quat(planes<3>(in, 0), planes<4>(in, 3), out); };
+  from.rigidbatch = [](const auto& in, auto& out) { pose_from_translation_quat(components<3>(in, 0), components<4>(in, 3), out); };
   per_element_reference(from, [](const auto& in, auto& out, std::size_t i) {
     const Q q(in(i, 3), in(i, 4), in(i, 5), in(i, 6));
     put_pose(out, i, Pose<T>{q.normalized().toRotationMatrix(), vec3_at(in, i)});

@@ -72,7 +72,7 @@ void register_so3() {
   compose.make_input = [](std::size_t n, std::uint64_t s) {
     return join(random_rotations<T>(n, s), random_rotations<T>(n, s + 1));
   };
-  compose.rigidbatch = [](const auto& in, auto& out) { so3_compose(planes<9>(in, 0), planes<9>(in, 9), out); };
+  compose.rigidbatch = [](const auto& in, auto& out) { so3_compose(components<9>(in, 0), components<9>(in, 9), out); };
   compose.reference = [](const auto& in, auto& out) {
     for (std::size_t i = 0; i < in.size(); ++i)
       put_mat3(out, i, reference::so3_compose<T>(mat3_at(in, i), mat3_at(in, i, 9)));
@@ -105,7 +105,7 @@ void register_so3() {
   apply.make_input = [](std::size_t n, std::uint64_t s) {
     return join(random_rotations<T>(n, s), random_points<T>(n, s + 1));
   };
-  apply.rigidbatch = [](const auto& in, auto& out) { so3_apply(planes<9>(in, 0), planes<3>(in, 9), out); };
+  apply.rigidbatch = [](const auto& in, auto& out) { so3_apply(components<9>(in, 0), components<3>(in, 9), out); };
   apply.reference = [](const auto& in, auto& out) {
     for (std::size_t i = 0; i < in.size(); ++i)
       put_vec3(out, i, reference::so3_apply<T>(mat3_at(in, i), vec3_at(in, i, 9)));

@@ -48,15 +48,15 @@ auto wrench_out_scale = [](const values<18>& x, const values<6>&, std::size_t k)
 template <class T>
 void check_against_reference(const std::string& isa) {
   const auto gx = poses_and_twists<T>(large_odd_size, 1);
-  auto apply_k = [](const auto& in, auto& out) { se3_adjoint_apply(planes<12>(in, 0), planes<6>(in, 12), out); };
+  auto apply_k = [](const auto& in, auto& out) { se3_adjoint_apply(components<12>(in, 0), components<6>(in, 12), out); };
   auto apply_r = [](const values<18>& v) { return values_of(ref::se3_adjoint_apply(pose_of(v), vec6_of(v, 12))); };
   auto inv_k = [](const auto& in, auto& out) {
-    se3_adjoint_inverse_apply(planes<12>(in, 0), planes<6>(in, 12), out);
+    se3_adjoint_inverse_apply(components<12>(in, 0), components<6>(in, 12), out);
   };
   auto inv_r = [](const values<18>& v) {
     return values_of(ref::se3_adjoint_inverse_apply(pose_of(v), vec6_of(v, 12)));
   };
-  auto co_k = [](const auto& in, auto& out) { se3_coadjoint_apply(planes<12>(in, 0), planes<6>(in, 12), out); };
+  auto co_k = [](const auto& in, auto& out) { se3_coadjoint_apply(components<12>(in, 0), components<6>(in, 12), out); };
   auto co_r = [](const values<18>& v) { return values_of(ref::se3_coadjoint_apply(pose_of(v), vec6_of(v, 12))); };
   expect_scaled_at_driver_sizes<T, 6>(isa, gx, apply_k, apply_r, twist_out_scale, bound<T>);
   expect_scaled_at_driver_sizes<T, 6>(isa, gx, inv_k, inv_r, twist_out_scale, bound<T>);
@@ -113,8 +113,8 @@ void check_homomorphism() {
   // se3_adjoint_inverse_apply undoes se3_adjoint_apply.
   const auto gx = poses_and_twists<T>(n, 6);
   twist_batch<T> y(gx.size()), back(gx.size());
-  se3_adjoint_apply(planes<12>(gx, 0), planes<6>(gx, 12), y);
-  se3_adjoint_inverse_apply(planes<12>(gx, 0), y, back);
+  se3_adjoint_apply(components<12>(gx, 0), components<6>(gx, 12), y);
+  se3_adjoint_inverse_apply(components<12>(gx, 0), y, back);
   const worst_case w = compare_scaled(
       gx, back, [](const values<18>& v) { values<6> x; for (int k = 0; k < 6; ++k) x[k] = v[12 + k]; return x; },
       // Through Ad's output, whose linear part is of size |v| + |p| |omega|.
@@ -134,8 +134,8 @@ void check_power() {
   const auto V = random_twists<T>(gF.size(), pi_ld, 9);
   twist_batch<T> AdV(gF.size());
   wrench_batch<T> AdTF(gF.size());
-  se3_adjoint_apply(planes<12>(gF, 0), V, AdV);
-  se3_coadjoint_apply(planes<12>(gF, 0), planes<6>(gF, 12), AdTF);
+  se3_adjoint_apply(components<12>(gF, 0), V, AdV);
+  se3_coadjoint_apply(components<12>(gF, 0), components<6>(gF, 12), AdTF);
   ld worst = 0;
   for (std::size_t i = 0; i < gF.size(); ++i) {
     const Vec6 F = vec6_of(element(gF, i), 12), v = vec6_of(element(V, i)), a = vec6_of(element(AdV, i)),
@@ -207,9 +207,9 @@ TEST_P(Adjoint, BadCallsThrow) {
   // In place: the twist overwritten by its transform.
   const auto gx = poses_and_twists<float>(50, 10);
   twist_batch<float> want(gx.size()), inplace(gx.size());
-  se3_adjoint_apply(planes<12>(gx, 0), planes<6>(gx, 12), want);
+  se3_adjoint_apply(components<12>(gx, 0), components<6>(gx, 12), want);
   for (int k = 0; k < 6; ++k) std::copy(gx.plane(12 + k), gx.plane(12 + k) + gx.size(), inplace.plane(k));
-  se3_adjoint_apply(planes<12>(gx, 0), inplace, inplace);
+  se3_adjoint_apply(components<12>(gx, 0), inplace, inplace);
   for (int k = 0; k < 6; ++k) ASSERT_TRUE(std::equal(want.plane(k), want.plane(k) + want.size(), inplace.plane(k)));
 }
 

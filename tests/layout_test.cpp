@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "rigidbatch/eigen.hpp"
@@ -130,6 +131,36 @@ TEST(LayoutArguments, BadStridesAndSizesAreErrors) {
   float R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   // Output one scalar behind the input: neither in place nor disjoint.
   EXPECT_THROW(so3_apply(R, big.data(), big.data() + 1, 4, 3), rigidbatch::error);
+}
+
+// A subset of a batch's components is a view into the same planes: the rotation of poses goes
+// straight into the SO(3) kernels, and a range outside the view is an error naming 'first'.
+TEST(Components, SubsetsOfPlanesAreViewsIntoTheBatch) {
+  const std::size_t n = 37;
+  pose_batch<double> g(n);
+  const auto R = random_rotations<double>(n, 5);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < 9; ++k) g(i, k) = R(i, k);
+    for (std::size_t k = 9; k < 12; ++k) g(i, k) = double(i) + double(k);
+  }
+  const rot3_view<double> Rg = components<9>(g, 0);
+  const const_vec3_view<double> t = components<3>(static_cast<const pose_batch<double>&>(g), 9);
+  ASSERT_EQ(Rg.size, n);
+  for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(Rg.plane[k], g.plane(k));
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(t(i, 2), double(i) + 11.0);
+  vec3_batch<double> phi_g(n), phi_R(n);
+  so3_log(Rg, phi_g);
+  so3_log(R, phi_R);
+  EXPECT_TRUE(bit_identical(phi_g, phi_R));
+  const vec3_view<double> tail = components<3>(g.view().subview(30, 7), 9);  // of a view, too
+  EXPECT_EQ(tail.size, 7u);
+  EXPECT_EQ(tail.plane[0], g.plane(9) + 30);
+  try {
+    (void)components<3>(g, 10);
+    ADD_FAILURE() << "components past the end did not throw";
+  } catch (const rigidbatch::error& e) {
+    EXPECT_NE(std::string(e.what()).find("'first' is 10"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ void check_translation_quat(const std::string& isa) {
     const ld v[7] = {t.x(), t.y(), t.z(), s * q.w(), s * q.x(), s * q.y(), s * q.z()};
     for (int k = 0; k < 7; ++k) tq(i, k) = static_cast<T>(v[k]);
   }
-  auto from_k = [](const auto& in, auto& out) { pose_from_translation_quat(planes<3>(in, 0), planes<4>(in, 3), out); };
+  auto from_k = [](const auto& in, auto& out) { pose_from_translation_quat(components<3>(in, 0), components<4>(in, 3), out); };
   auto from_r = [](const values<7>& v) {
     const Eigen::Quaternion<ld> q(v[3], v[4], v[5], v[6]);
     return values_of(Pose{q.normalized().toRotationMatrix(), vec3_of(v)});

@@ -53,7 +53,7 @@ bool all_nan(const soa_batch<T, 4>& in, void (*fn)(const_quat_view<T>, quat_view
 template <class T>
 void check_mul(const std::string& isa) {
   const auto pq = join(random_quats<T>(large_odd_size, 1), random_quats<T>(large_odd_size, 2));
-  auto kernel = [](const auto& in, auto& out) { quat_mul(planes<4>(in, 0), planes<4>(in, 4), out); };
+  auto kernel = [](const auto& in, auto& out) { quat_mul(components<4>(in, 0), components<4>(in, 4), out); };
   auto reference = [](const values<8>& v) { return values_of(ref::quat_mul(quat_of(v), quat_of(v, 4))); };
   expect_matches_reference_at_driver_sizes<T, 4>(isa, pq, kernel, reference, unit_scale{}, bound<T>);
   expect_nonfinite_isolated<T, 4>(prefix(pq, 100), kernel, reference, unit_scale{}, bound<T>,
@@ -122,7 +122,7 @@ template <class T>
 void check_rotate(const std::string& isa) {
   const auto q = concat(to_batch<T>(scaled_quaternions(large_odd_size, 8)), mixed_quats<T>(9));
   const auto qp = join(q, random_points<T>(q.size(), 10, 10));
-  auto kernel = [](const auto& in, auto& out) { quat_rotate(planes<4>(in, 0), planes<3>(in, 4), out); };
+  auto kernel = [](const auto& in, auto& out) { quat_rotate(components<4>(in, 0), components<3>(in, 4), out); };
   auto reference = [](const values<7>& v) { return values_of(ref::quat_rotate(quat_of(v), vec3_of(v, 4))); };
   // Points up to 10 in size: relative to max(1, |p|).
   expect_matches_reference_at_driver_sizes<T, 3>(isa, qp, kernel, reference, norm_scale, bound<T>);
@@ -418,13 +418,13 @@ void check_slerp(const std::string& isa) {
   for (std::size_t n : driver_sizes<T>(isa)) {
     const auto x = prefix(in, n);
     quat_batch<T> q(n);
-    quat_slerp(planes<4>(x, 0), planes<4>(x, 4), planes<1>(x, 8), q);
+    quat_slerp(components<4>(x, 0), components<4>(x, 4), components<1>(x, 8), q);
     const worst_case w = compare_slerp(x, q);
     EXPECT_LE(w.error, bound<T>) << "size " << n << ": " << w.describe();
   }
   // The edge rows at the end (all angles, both signs, t endpoints).
   quat_batch<T> q(in.size());
-  quat_slerp(planes<4>(in, 0), planes<4>(in, 4), planes<1>(in, 8), q);
+  quat_slerp(components<4>(in, 0), components<4>(in, 4), components<1>(in, 8), q);
   const worst_case w = compare_slerp(in, q);
   EXPECT_LE(w.error, bound<T>) << "all rows: " << w.describe();
   // One t for every pair.
@@ -432,11 +432,11 @@ void check_slerp(const std::string& isa) {
     soa_batch<T, 9> x = in;
     for (std::size_t i = 0; i < x.size(); ++i) x(i, 8) = t;
     quat_batch<T> qt(x.size());
-    quat_slerp(planes<4>(x, 0), planes<4>(x, 4), t, qt);
+    quat_slerp(components<4>(x, 0), components<4>(x, 4), t, qt);
     const worst_case wt = compare_slerp(x, qt);
     EXPECT_LE(wt.error, bound<T>) << "uniform t = " << t << ": " << wt.describe();
   }
-  auto kernel = [](const auto& x, auto& out) { quat_slerp(planes<4>(x, 0), planes<4>(x, 4), planes<1>(x, 8), out); };
+  auto kernel = [](const auto& x, auto& out) { quat_slerp(components<4>(x, 0), components<4>(x, 4), components<1>(x, 8), out); };
   auto reference = [](const values<9>& v) { return values_of(ref::quat_slerp(quat_of(v), quat_of(v, 4), v[8])); };
   expect_nonfinite_isolated<T, 4>(prefix(in, 100), kernel, reference, unit_scale{}, bound<T>,
                                   poison_spread::whole_output);

@@ -196,9 +196,9 @@ template <class T>
 void check_products(const std::string& isa) {
   const auto ab = concat(join(random_poses<T>(large_odd_size, 8), random_poses<T>(large_odd_size, 9)),
                          join(batch_of<T, 12>(edge_poses()), batch_of<T, 12>(edge_poses())));
-  auto compose_k = [](const auto& in, auto& out) { se3_compose(planes<12>(in, 0), planes<12>(in, 12), out); };
+  auto compose_k = [](const auto& in, auto& out) { se3_compose(components<12>(in, 0), components<12>(in, 12), out); };
   auto compose_r = [](const values<24>& v) { return values_of(ref::se3_compose(pose_of(v), pose_of(v, 12))); };
-  auto relative_k = [](const auto& in, auto& out) { se3_relative(planes<12>(in, 0), planes<12>(in, 12), out); };
+  auto relative_k = [](const auto& in, auto& out) { se3_relative(components<12>(in, 0), components<12>(in, 12), out); };
   auto relative_r = [](const values<24>& v) { return values_of(ref::se3_relative(pose_of(v), pose_of(v, 12))); };
   expect_scaled_at_driver_sizes<T, 12>(isa, ab, compose_k, compose_r, two_pose_scale, bound<T>);
   expect_scaled_at_driver_sizes<T, 12>(isa, ab, relative_k, relative_r, two_pose_scale, bound<T>);
@@ -263,7 +263,7 @@ void check_interpolate(const std::string& isa) {
   const ld ts[] = {0, 1, 0.5L, 1e-7L};
   for (std::size_t i = 0; i < in.size(); ++i) in(i, 24) = static_cast<T>(i < 4 ? ts[i] : r.uniform(-0.25L, 1.25L));
   auto kernel = [](const auto& x, auto& out) {
-    se3_interpolate(planes<12>(x, 0), planes<12>(x, 12), x.plane(24), out);
+    se3_interpolate(components<12>(x, 0), components<12>(x, 12), x.plane(24), out);
   };
   auto reference = [](const values<25>& v) {
     return values_of(ref::se3_interpolate(pose_of(v), pose_of(v, 12), v[24]));
@@ -315,7 +315,7 @@ void check_points(const std::string& isa) {
   auto scale = [](const auto& x, const values<3>&, std::size_t) {
     return std::max(ld(1), norm_of(x, 9, 3) + norm_of(x, 12, 3));
   };
-  auto kernel = [](const auto& x, auto& out) { se3_transform_points(planes<12>(x, 0), planes<3>(x, 12), out); };
+  auto kernel = [](const auto& x, auto& out) { se3_transform_points(components<12>(x, 0), components<3>(x, 12), out); };
   auto reference = [](const values<15>& v) {
     return values_of(ref::se3_transform_point(pose_of(v), vec3_of(v, 12)));
   };
@@ -330,10 +330,10 @@ void check_points(const std::string& isa) {
   soa_batch<T, 15> cloud = gp;
   for (std::size_t i = 0; i < cloud.size(); ++i)
     for (std::size_t k = 0; k < 12; ++k) cloud(i, k) = g0[k];
-  auto one = [&](const auto& x, auto& out) { se3_transform_points(g0, planes<3>(x, 12), out); };
+  auto one = [&](const auto& x, auto& out) { se3_transform_points(g0, components<3>(x, 12), out); };
   expect_scaled_at_driver_sizes<T, 3>(isa, cloud, one, reference, scale, bound<T>);
   vec3_batch<T> q(cloud.size()), inplace(cloud.size());
-  se3_transform_points(g0, planes<3>(cloud, 12), q);
+  se3_transform_points(g0, components<3>(cloud, 12), q);
   for (std::size_t k = 0; k < 3; ++k) std::copy(cloud.plane(12 + k), cloud.plane(12 + k) + cloud.size(), inplace.plane(k));
   se3_transform_points(g0, inplace, inplace);
   for (std::size_t k = 0; k < 3; ++k)

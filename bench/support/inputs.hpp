@@ -8,8 +8,11 @@
 
 #include "rigidbatch/reference/so3.hpp"
 #include "rigidbatch/soa.hpp"
+#include "support/batches.hpp"  // tests/support: shared with the tests
 
 namespace rigidbatch::bench {
+
+using test::join;
 
 template <class T>
 soa_batch<T, 3> random_rotation_vectors(std::size_t n, std::uint64_t seed, double max_angle = M_PI) {
@@ -46,25 +49,7 @@ soa_batch<T, 3> random_points(std::size_t n, std::uint64_t seed, double scale = 
   return b;
 }
 
-// Planes [first, first + K2) of a batch as a read-only view.
-template <std::size_t K2, class T, std::size_t K>
-soa_view<const T, K2> planes(const soa_batch<T, K>& b, std::size_t first) {
-  soa_view<const T, K2> v;
-  for (std::size_t k = 0; k < K2; ++k) v.plane[k] = b.plane(first + k);
-  v.size = b.size();
-  return v;
-}
 
-// Side-by-side concatenation of the planes of two batches of the same size.
-template <class T, std::size_t K1, std::size_t K2>
-soa_batch<T, K1 + K2> join(const soa_batch<T, K1>& a, const soa_batch<T, K2>& b) {
-  soa_batch<T, K1 + K2> c(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    for (std::size_t k = 0; k < K1; ++k) c(i, k) = a(i, k);
-    for (std::size_t k = 0; k < K2; ++k) c(i, K1 + k) = b(i, k);
-  }
-  return c;
-}
 
 template <class T, std::size_t K>
 Eigen::Matrix<T, 3, 1> vec3_at(const soa_batch<T, K>& b, std::size_t i, std::size_t first = 0) {

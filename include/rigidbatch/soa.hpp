@@ -14,8 +14,11 @@
 #include <cstddef>
 #include <cstring>
 #include <new>
+#include <string>
 #include <type_traits>
 #include <utility>
+
+#include "rigidbatch/error.hpp"
 
 namespace rigidbatch {
 
@@ -45,6 +48,21 @@ struct soa_view {
     return v;
   }
 };
+
+// Components [first, first + K2) of every element as a view of their own: the rotation of a pose
+// batch is components<9>(g, 0), its translation components<3>(g, 9), the angular part of a twist
+// components<3>(xi, 3).
+template <std::size_t K2, class T, std::size_t K>
+soa_view<T, K2> components(const soa_view<T, K>& v, std::size_t first) {
+  static_assert(K2 <= K, "more components than the view has");
+  if (first > K - K2)
+    throw error("rigidbatch::components: 'first' is " + std::to_string(first) + "; " + std::to_string(K2) +
+                " components from there run past the " + std::to_string(K) + " of the view");
+  soa_view<T, K2> c;
+  for (std::size_t k = 0; k < K2; ++k) c.plane[k] = v.plane[first + k];
+  c.size = v.size;
+  return c;
+}
 
 template <class T, std::size_t K>
 class soa_batch {
@@ -113,6 +131,15 @@ class soa_batch {
 };
 
 // Named kinds. *_view is read-write, const_*_view read-only, *_batch owning.
+template <std::size_t K2, class T, std::size_t K>
+soa_view<T, K2> components(soa_batch<T, K>& b, std::size_t first) {
+  return components<K2>(b.view(), first);
+}
+template <std::size_t K2, class T, std::size_t K>
+soa_view<const T, K2> components(const soa_batch<T, K>& b, std::size_t first) {
+  return components<K2>(b.view(), first);
+}
+
 template <class T> using vec3_view = soa_view<T, 3>;
 template <class T> using const_vec3_view = soa_view<const T, 3>;
 template <class T> using vec3_batch = soa_batch<T, 3>;

@@ -64,23 +64,7 @@ Q4 quat_of(const values<K>& v, std::size_t first = 0) {
 }
 inline values<4> values_of(const Q4& q) { return {q(0), q(1), q(2), q(3)}; }
 
-// Side-by-side planes of batches of the same size, as one batch.
-template <class T, std::size_t K1, std::size_t K2>
-soa_batch<T, K1 + K2> join(const soa_batch<T, K1>& a, const soa_batch<T, K2>& b) {
-  soa_batch<T, K1 + K2> c(a.size());
-  for (std::size_t k = 0; k < K1; ++k) std::copy(a.plane(k), a.plane(k) + a.size(), c.plane(k));
-  for (std::size_t k = 0; k < K2; ++k) std::copy(b.plane(k), b.plane(k) + b.size(), c.plane(K1 + k));
-  return c;
-}
 
-// Planes [first, first + K2) of a batch as a read-only view.
-template <std::size_t K2, class T, std::size_t K>
-soa_view<const T, K2> planes(const soa_batch<T, K>& b, std::size_t first) {
-  soa_view<const T, K2> v;
-  for (std::size_t k = 0; k < K2; ++k) v.plane[k] = b.plane(first + k);
-  v.size = b.size();
-  return v;
-}
 
 // Angle difference folded into [-pi, pi]: outer Euler angles at +-pi may come out either way.
 inline ld angle_difference(ld a, ld b) {

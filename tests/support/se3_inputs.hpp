@@ -58,24 +58,6 @@ soa_batch<T, K> batch_of(const std::vector<V>& v) {
   return b;
 }
 
-// Planes [first, first + K2) of a batch as a read-only view.
-template <std::size_t K2, class T, std::size_t K>
-soa_view<const T, K2> planes(const soa_batch<T, K>& b, std::size_t first) {
-  soa_view<const T, K2> v;
-  for (std::size_t k = 0; k < K2; ++k) v.plane[k] = b.plane(first + k);
-  v.size = b.size();
-  return v;
-}
-// Two batches side by side.
-template <class T, std::size_t K1, std::size_t K2>
-soa_batch<T, K1 + K2> join(const soa_batch<T, K1>& a, const soa_batch<T, K2>& b) {
-  soa_batch<T, K1 + K2> c(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    for (std::size_t k = 0; k < K1; ++k) c(i, k) = a(i, k);
-    for (std::size_t k = 0; k < K2; ++k) c(i, K1 + k) = b(i, k);
-  }
-  return c;
-}
 
 // ---- inputs ------------------------------------------------------------------------------------
 

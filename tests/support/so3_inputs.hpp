@@ -6,6 +6,7 @@
 
 #include "rigidbatch/reference/so3.hpp"
 #include "rigidbatch/soa.hpp"
+#include "support/batches.hpp"
 #include "support/compare.hpp"
 #include "support/random.hpp"
 
@@ -87,17 +88,6 @@ soa_batch<T, 3> random_points(std::size_t n, ld scale, std::uint64_t seed) {
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) b(i, k) = static_cast<T>(r.uniform(-scale, scale));
   return b;
-}
-
-// Concatenation of two batches.
-template <class T, std::size_t K>
-soa_batch<T, K> concat(const soa_batch<T, K>& a, const soa_batch<T, K>& b) {
-  soa_batch<T, K> c(a.size() + b.size());
-  for (std::size_t k = 0; k < K; ++k) {
-    std::copy(a.plane(k), a.plane(k) + a.size(), c.plane(k));
-    std::copy(b.plane(k), b.plane(k) + b.size(), c.plane(k) + a.size());
-  }
-  return c;
 }
 
 // Conversions between element values and the reference's Eigen types.
