@@ -5,7 +5,8 @@ add_executable(rigidbatch_bench
   main.cpp
   ${family_benches}
   support/harness.cpp
-  support/summary_reporter.cpp)
+  support/summary_reporter.cpp
+  support/traffic.cpp)
 # tests/ for the input builders the benchmarks share with the tests (tests/support/batches.hpp).
 target_include_directories(rigidbatch_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(rigidbatch_bench PRIVATE rigidbatch Eigen3::Eigen benchmark::benchmark

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "rigidbatch/dispatch.hpp"
+#include "support/traffic.hpp"
 
 namespace rigidbatch::bench {
 
@@ -54,6 +55,19 @@ inline void set_counters(benchmark::State& state, std::size_t n, double bytes_pe
   state.SetBytesProcessed(static_cast<std::int64_t>(static_cast<double>(items) * bytes_per_element));
 }
 
+// How far move_planes' output is from what it must hold (0: exactly), at a few elements.
+template <class T, std::size_t KI, std::size_t KO>
+double moved_planes_error(const soa_batch<T, KI>& in, const soa_batch<T, KO>& out) {
+  double worst = 0;
+  for (std::size_t i : {std::size_t(0), in.size() / 2, in.size() - 1}) {
+    T s[4] = {T(0), T(0), T(0), T(0)};
+    for (std::size_t k = 0; k < KI; ++k) s[k % 4] += in(i, k);
+    const T sum = (s[0] + s[1]) + (s[2] + s[3]);
+    for (std::size_t k = 0; k < KO; ++k) worst = std::max(worst, std::fabs(double(out(i, k)) - double(sum + T(k))));
+  }
+  return worst;
+}
+
 inline bool check_or_skip(benchmark::State& state, double diff, double tolerance) {
   if (diff <= tolerance) return true;
   state.SkipWithError(("result differs from the reference by " + std::to_string(diff)).c_str());
@@ -84,6 +98,24 @@ void register_op(const soa_op<T, KI, KO>& op) {
         if (!detail::check_or_skip(state, max_relative_difference(f.out, f.want), op.tolerance)) return;
         for (auto _ : state) {
           f.eigen->run();
+          benchmark::ClobberMemory();
+        }
+        detail::set_counters(state, n, bytes);
+      })->Unit(benchmark::kNanosecond);
+    }
+    if (!op.rigidbatch_prepared) {
+      // The floor: the same planes moved with no arithmetic (support/traffic.hpp).
+      benchmark::RegisterBenchmark((op.name + "/traffic/" + move_planes_isa() + tail).c_str(),
+                                   [op, n, bytes](benchmark::State& state) {
+        auto& f = detail::fixture_for(op, n);
+        const T* in[KI];
+        T* out[KO];
+        for (std::size_t k = 0; k < KI; ++k) in[k] = f.in.plane(k);
+        for (std::size_t k = 0; k < KO; ++k) out[k] = f.out.plane(k);
+        move_planes<T>(in, KI, out, KO, n);
+        if (!detail::check_or_skip(state, detail::moved_planes_error(f.in, f.out), 0)) return;
+        for (auto _ : state) {
+          move_planes<T>(in, KI, out, KO, n);
           benchmark::ClobberMemory();
         }
         detail::set_counters(state, n, bytes);

@@ -48,19 +48,21 @@ void summary_reporter::Finalize() {
     const auto p = peers.find(r.op + "/" + impl + "/" + r.type + "/" + std::to_string(r.n));
     return p == peers.end() ? 0.0 : p->second->ns_per_element / r.ns_per_element;
   };
-  std::printf("\n%-28s %-7s %-4s %8s %10s %9s %9s %9s\n", "summary: op", "isa", "type", "N",
-              "ns/elem", "x ref", "x eigen", "% triad");
+  std::printf("\n%-28s %-7s %-4s %8s %10s %9s %9s %9s %9s\n", "summary: op", "isa", "type", "N",
+              "ns/elem", "x ref", "x eigen", "% triad", "% floor");
   for (const row& r : rows_) {
     if (r.impl != "rigidbatch") continue;
     const double vs_ref = ratio(r, "reference"), vs_eigen = ratio(r, "eigen");
     const auto t = triad.find(r.n);
-    char ref_s[16] = "-", eigen_s[16] = "-", bw_s[16] = "-";
+    const double vs_floor = ratio(r, "traffic");
+    char ref_s[16] = "-", eigen_s[16] = "-", bw_s[16] = "-", floor_s[16] = "-";
+    if (vs_floor > 0) std::snprintf(floor_s, sizeof floor_s, "%.0f%%", 100 * vs_floor);
     if (vs_ref > 0) std::snprintf(ref_s, sizeof ref_s, "%.1f", vs_ref);
     if (vs_eigen > 0) std::snprintf(eigen_s, sizeof eigen_s, "%.1f", vs_eigen);
     if (r.n >= (1u << 22) && t != triad.end() && t->second > 0)
       std::snprintf(bw_s, sizeof bw_s, "%.0f%%", 100 * r.bytes_per_second / t->second);
-    std::printf("%-28s %-7s %-4s %8zu %10.3f %9s %9s %9s\n", r.op.c_str(), r.arch.c_str(),
-                r.type.c_str(), r.n, r.ns_per_element, ref_s, eigen_s, bw_s);
+    std::printf("%-28s %-7s %-4s %8zu %10.3f %9s %9s %9s %9s\n", r.op.c_str(), r.arch.c_str(),
+                r.type.c_str(), r.n, r.ns_per_element, ref_s, eigen_s, bw_s, floor_s);
   }
   if (failures_) std::printf("\n%d benchmark rows FAILED their result check\n", failures_);
   std::fflush(stdout);

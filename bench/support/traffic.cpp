@@ -1,0 +1,78 @@
+// move_planes in three widths; the AVX2 and AVX-512 bodies are compiled for those sets through
+// function attributes and only called where the CPU has them.
+#include "support/traffic.hpp"
+
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace rigidbatch::bench {
+namespace {
+
+// Sums in a few independent chains, so that adds do not become the bottleneck of a 24-plane row.
+// Large calls prefetch their inputs 2 KiB ahead and stream their outputs, as the library does.
+#define RB_MOVE_PLANES_BODY(V, W, load, store, stream_store, add, set1)                    \
+  for (std::size_t i = 0; i < n; i += W) {                                                 \
+    if (stream)                                                                            \
+      for (std::size_t k = 0; k < ni; ++k) __builtin_prefetch(in[k] + i + 2048 / sizeof(T)); \
+    V s[4] = {set1(T(0)), set1(T(0)), set1(T(0)), set1(T(0))};                            \
+    for (std::size_t k = 0; k < ni; ++k) s[k % 4] = add(s[k % 4], load(in[k] + i));        \
+    const V sum = add(add(s[0], s[1]), add(s[2], s[3]));                                   \
+    if (stream)                                                                            \
+      for (std::size_t k = 0; k < no; ++k) stream_store(out[k] + i, add(sum, set1(T(k)))); \
+    else                                                                                   \
+      for (std::size_t k = 0; k < no; ++k) store(out[k] + i, add(sum, set1(T(k))));        \
+  }                                                                                        \
+  _mm_sfence();
+
+__attribute__((target("avx512f"))) void move_avx512(const float* const* in, std::size_t ni, float* const* out,
+                                                    std::size_t no, std::size_t n, bool stream) {
+  using T = float;
+  RB_MOVE_PLANES_BODY(__m512, 16, _mm512_loadu_ps, _mm512_storeu_ps, _mm512_stream_ps, _mm512_add_ps, _mm512_set1_ps)
+}
+__attribute__((target("avx512f"))) void move_avx512(const double* const* in, std::size_t ni, double* const* out,
+                                                    std::size_t no, std::size_t n, bool stream) {
+  using T = double;
+  RB_MOVE_PLANES_BODY(__m512d, 8, _mm512_loadu_pd, _mm512_storeu_pd, _mm512_stream_pd, _mm512_add_pd, _mm512_set1_pd)
+}
+__attribute__((target("avx2"))) void move_avx2(const float* const* in, std::size_t ni, float* const* out,
+                                               std::size_t no, std::size_t n, bool stream) {
+  using T = float;
+  RB_MOVE_PLANES_BODY(__m256, 8, _mm256_loadu_ps, _mm256_storeu_ps, _mm256_stream_ps, _mm256_add_ps, _mm256_set1_ps)
+}
+__attribute__((target("avx2"))) void move_avx2(const double* const* in, std::size_t ni, double* const* out,
+                                               std::size_t no, std::size_t n, bool stream) {
+  using T = double;
+  RB_MOVE_PLANES_BODY(__m256d, 4, _mm256_loadu_pd, _mm256_storeu_pd, _mm256_stream_pd, _mm256_add_pd, _mm256_set1_pd)
+}
+void move_sse2(const float* const* in, std::size_t ni, float* const* out, std::size_t no, std::size_t n, bool stream) {
+  using T = float;
+  RB_MOVE_PLANES_BODY(__m128, 4, _mm_loadu_ps, _mm_storeu_ps, _mm_stream_ps, _mm_add_ps, _mm_set1_ps)
+}
+void move_sse2(const double* const* in, std::size_t ni, double* const* out, std::size_t no, std::size_t n, bool stream) {
+  using T = double;
+  RB_MOVE_PLANES_BODY(__m128d, 2, _mm_loadu_pd, _mm_storeu_pd, _mm_stream_pd, _mm_add_pd, _mm_set1_pd)
+}
+#undef RB_MOVE_PLANES_BODY
+
+}  // namespace
+
+std::string move_planes_isa() {
+  if (__builtin_cpu_supports("avx512f")) return "avx512";
+  if (__builtin_cpu_supports("avx2")) return "avx2";
+  return "sse2";
+}
+
+template <class T>
+void move_planes(const T* const* in, std::size_t ni, T* const* out, std::size_t no, std::size_t n) {
+  static const std::string isa = move_planes_isa();
+  bool stream = n * no * sizeof(T) >= (std::size_t(8) << 20);  // the library's threshold
+  for (std::size_t k = 0; k < no; ++k) stream = stream && reinterpret_cast<std::uintptr_t>(out[k]) % 64 == 0;
+  if (isa == "avx512") move_avx512(in, ni, out, no, n, stream);
+  else if (isa == "avx2") move_avx2(in, ni, out, no, n, stream);
+  else move_sse2(in, ni, out, no, n, stream);
+}
+template void move_planes<float>(const float* const*, std::size_t, float* const*, std::size_t, std::size_t);
+template void move_planes<double>(const double* const*, std::size_t, double* const*, std::size_t, std::size_t);
+
+}  // namespace rigidbatch::bench
