@@ -1,13 +1,14 @@
 // rigidbatch_bench: every operation x ISA x type x size beside the scalar reference, the Eigen
 // loop and a STREAM-like triad; Google Benchmark flags apply (--benchmark_filter,
 // --benchmark_out=run.json --benchmark_out_format=json, ...). Kernels run single-threaded unless
-// --threads=N is given.
+// --threads=N is given (0: every core); then rows are timed by the wall clock.
 #include <benchmark/benchmark.h>
 
 #include <cstring>
 #include <string>
 
 #include "rigidbatch/dispatch.hpp"
+#include "support/harness.hpp"
 #include "support/registry.hpp"
 #include "support/summary_reporter.hpp"
 
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     if (std::strncmp(argv[i], "--threads=", 10) == 0) threads = std::stoi(argv[i] + 10);
   rigidbatch::set_num_threads(threads);
+  rigidbatch::bench::set_kernel_threads(threads);
+  rigidbatch::bench::set_wall_clock_timing(threads != 1);
 
   rigidbatch::bench::register_stream_rows();
   for (const auto& family : rigidbatch::bench::families()) family.second();

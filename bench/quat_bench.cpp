@@ -334,7 +334,7 @@ template <class T>
 void register_layouts() {
   for (std::size_t n : batch_sizes()) {
     const std::string tail = std::string("/") + type_name<T>() + "/" + std::to_string(n);
-    auto reg = [](const std::string& name, auto fn) { benchmark::RegisterBenchmark(name.c_str(), fn)->Unit(benchmark::kNanosecond); };
+    auto reg = [](const std::string& name, auto fn) { timed(benchmark::RegisterBenchmark(name.c_str(), fn)); };
     // Baseline loops, the same on every ISA: one row, on the baseline.
     for (const std::string isa : {"sse2"}) {
       reg("quat_from_xyzw/rigidbatch/" + isa + tail, [n, isa](benchmark::State& state) {

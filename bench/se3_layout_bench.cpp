@@ -69,9 +69,8 @@ void register_layouts() {
       // Plain loops in baseline code: one row, on the baseline ISA.
       const std::string isa = "sse2";
       auto reg = [&](const std::string& name, std::size_t per, auto to, auto from, bool time_to) {
-        benchmark::RegisterBenchmark((name + "/rigidbatch/" + isa + tail).c_str(),
-                                     [=](benchmark::State& s) { layout_row<T>(s, isa, n, per, to, from, time_to); })
-            ->Unit(benchmark::kNanosecond);
+        timed(benchmark::RegisterBenchmark((name + "/rigidbatch/" + isa + tail).c_str(),
+                                     [=](benchmark::State& s) { layout_row<T>(s, isa, n, per, to, from, time_to); }));
       };
       reg("pose_to_matrix4", 16, to_m4, from_m4, true);
       reg("pose_from_matrix4", 16, to_m4, from_m4, false);

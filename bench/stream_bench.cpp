@@ -33,8 +33,8 @@ void triad(benchmark::State& state, std::size_t n) {
 
 void register_stream_rows() {
   for (std::size_t n : batch_sizes()) {
-    benchmark::RegisterBenchmark(("triad/stream/-/f32/" + std::to_string(n)).c_str(),
-                                 [n](benchmark::State& s) { triad<float>(s, n); })->Unit(benchmark::kNanosecond);
+    timed(benchmark::RegisterBenchmark(("triad/stream/-/f32/" + std::to_string(n)).c_str(),
+                                 [n](benchmark::State& s) { triad<float>(s, n); }));
   }
 }
 

@@ -7,6 +7,15 @@
 
 namespace rigidbatch::bench {
 
+namespace {
+bool wall_clock = false;
+int threads = 1;
+}  // namespace
+bool wall_clock_timing() { return wall_clock; }
+void set_wall_clock_timing(bool on) { wall_clock = on; }
+int kernel_threads() { return threads; }
+void set_kernel_threads(int n) { threads = n; }
+
 fixture_slot& current_fixture() {
   static fixture_slot slot;
   return slot;

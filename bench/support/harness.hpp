@@ -22,6 +22,20 @@ template <class T> const char* type_name();
 template <> inline const char* type_name<float>() { return "f32"; }
 template <> inline const char* type_name<double>() { return "f64"; }
 
+// How rows are timed: in ns, and by the wall clock when the kernels run on several threads
+// (--threads=N), since CPU time would count only the benchmark's own thread. On one thread, CPU
+// time: on a shared machine it leaves out the time the thread spent descheduled.
+bool wall_clock_timing();
+void set_wall_clock_timing(bool on);
+// The --threads value the kernels run with (1 unless given; 0: every core).
+int kernel_threads();
+void set_kernel_threads(int n);
+inline benchmark::internal::Benchmark* timed(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kNanosecond);
+  if (wall_clock_timing()) b->UseRealTime();
+  return b;
+}
+
 inline const std::vector<std::size_t>& batch_sizes() {
   static const std::vector<std::size_t> sizes = {1024, 16384, 4194304};
   return sizes;

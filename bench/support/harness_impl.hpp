@@ -81,16 +81,16 @@ void register_op(const soa_op<T, KI, KO>& op) {
   const double bytes = op.bytes_per_element > 0 ? op.bytes_per_element : double((KI + KO) * sizeof(T));
   for (std::size_t n : batch_sizes()) {
     const std::string tail = std::string("/") + type_name<T>() + "/" + std::to_string(n);
-    benchmark::RegisterBenchmark((op.name + "/reference/-" + tail).c_str(), [op, n, bytes](benchmark::State& state) {
+    timed(benchmark::RegisterBenchmark((op.name + "/reference/-" + tail).c_str(), [op, n, bytes](benchmark::State& state) {
       auto& f = detail::fixture_for(op, n);
       for (auto _ : state) {
         op.reference(f.in, f.out);
         benchmark::ClobberMemory();
       }
       detail::set_counters(state, n, bytes);
-    })->Unit(benchmark::kNanosecond);
+    }));
     if (op.eigen) {
-      benchmark::RegisterBenchmark((op.name + "/eigen/-" + tail).c_str(), [op, n, bytes](benchmark::State& state) {
+      timed(benchmark::RegisterBenchmark((op.name + "/eigen/-" + tail).c_str(), [op, n, bytes](benchmark::State& state) {
         auto& f = detail::fixture_for(op, n);
         if (!f.eigen) f.eigen = std::make_unique<peer_loop<T, KO>>(op.eigen(f.in));
         f.eigen->run();
@@ -101,11 +101,11 @@ void register_op(const soa_op<T, KI, KO>& op) {
           benchmark::ClobberMemory();
         }
         detail::set_counters(state, n, bytes);
-      })->Unit(benchmark::kNanosecond);
+      }));
     }
     if (!op.rigidbatch_prepared) {
       // The floor: the same planes moved with no arithmetic (support/traffic.hpp).
-      benchmark::RegisterBenchmark((op.name + "/traffic/" + move_planes_isa() + tail).c_str(),
+      timed(benchmark::RegisterBenchmark((op.name + "/traffic/" + move_planes_isa() + tail).c_str(),
                                    [op, n, bytes](benchmark::State& state) {
         auto& f = detail::fixture_for(op, n);
         const T* in[KI];
@@ -119,10 +119,10 @@ void register_op(const soa_op<T, KI, KO>& op) {
           benchmark::ClobberMemory();
         }
         detail::set_counters(state, n, bytes);
-      })->Unit(benchmark::kNanosecond);
+      }));
     }
     for (const std::string& isa : compiled_isas()) {
-      benchmark::RegisterBenchmark((op.name + "/rigidbatch/" + isa + tail).c_str(),
+      timed(benchmark::RegisterBenchmark((op.name + "/rigidbatch/" + isa + tail).c_str(),
                                    [op, n, bytes, isa](benchmark::State& state) {
         if (!set_isa_or_skip(state, isa)) return;
         auto& f = detail::fixture_for(op, n);
@@ -144,7 +144,7 @@ void register_op(const soa_op<T, KI, KO>& op) {
           }
         }
         detail::set_counters(state, n, bytes);
-      })->Unit(benchmark::kNanosecond);
+      }));
     }
   }
 }

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "support/harness.hpp"
+
 namespace rigidbatch::bench {
 namespace {
 
@@ -26,9 +28,9 @@ void summary_reporter::ReportRuns(const std::vector<Run>& runs) {
     row x;
     x.op = parts[0], x.impl = parts[1], x.arch = parts[2], x.type = parts[3];
     x.n = std::stoull(parts[4]);
-    // CPU time, as Google Benchmark's items/s and bytes/s use: on a shared machine it leaves out
-    // the time the benchmark thread spent descheduled.
-    const double seconds = r.cpu_accumulated_time / static_cast<double>(r.iterations);
+    // The time Google Benchmark's items/s and bytes/s use (support/harness.hpp, timed()).
+    const double seconds =
+        (wall_clock_timing() ? r.real_accumulated_time : r.cpu_accumulated_time) / static_cast<double>(r.iterations);
     x.ns_per_element = seconds * 1e9 / static_cast<double>(x.n);
     const auto b = r.counters.find("bytes_per_second");
     if (b != r.counters.end()) x.bytes_per_second = b->second.value;

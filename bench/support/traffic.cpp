@@ -4,7 +4,12 @@
 
 #include <immintrin.h>
 
+#include <algorithm>
 #include <cstdint>
+
+#include <omp.h>
+
+#include "support/harness.hpp"
 
 namespace rigidbatch::bench {
 namespace {
@@ -68,9 +73,27 @@ void move_planes(const T* const* in, std::size_t ni, T* const* out, std::size_t 
   static const std::string isa = move_planes_isa();
   bool stream = n * no * sizeof(T) >= (std::size_t(8) << 20);  // the library's threshold
   for (std::size_t k = 0; k < no; ++k) stream = stream && reinterpret_cast<std::uintptr_t>(out[k]) % 64 == 0;
-  if (isa == "avx512") move_avx512(in, ni, out, no, n, stream);
-  else if (isa == "avx2") move_avx2(in, ni, out, no, n, stream);
-  else move_sse2(in, ni, out, no, n, stream);
+  auto run = [&](const T* const* src, T* const* dst, std::size_t count) {
+    if (isa == "avx512") move_avx512(src, ni, dst, no, count, stream);
+    else if (isa == "avx2") move_avx2(src, ni, dst, no, count, stream);
+    else move_sse2(src, ni, dst, no, count, stream);
+  };
+  // On as many threads as the kernels are given (one, unless --threads=N), so that the floor of a
+  // multi-threaded run is a multi-threaded one too; chunks as large as the library's.
+  const int threads = n >= 32768 ? kernel_threads() : 1;
+  if (threads == 1) return run(in, out, n);
+  constexpr std::size_t chunk = 8192;
+  const auto chunks = static_cast<std::int64_t>((n + chunk - 1) / chunk);
+#pragma omp parallel for schedule(static) num_threads(threads > 0 ? threads : omp_get_max_threads())
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const std::size_t first = static_cast<std::size_t>(c) * chunk;
+    const std::size_t count = std::min(chunk, n - first);
+    const T* src[64];
+    T* dst[64];
+    for (std::size_t k = 0; k < ni; ++k) src[k] = in[k] + first;
+    for (std::size_t k = 0; k < no; ++k) dst[k] = out[k] + first;
+    run(src, dst, count);
+  }
 }
 template void move_planes<float>(const float* const*, std::size_t, float* const*, std::size_t, std::size_t);
 template void move_planes<double>(const double* const*, std::size_t, double* const*, std::size_t, std::size_t);
