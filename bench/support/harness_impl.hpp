@@ -60,8 +60,8 @@ template <class T, std::size_t KI, std::size_t KO>
 double moved_planes_error(const soa_batch<T, KI>& in, const soa_batch<T, KO>& out) {
   double worst = 0;
   for (std::size_t i : {std::size_t(0), in.size() / 2, in.size() - 1}) {
-    T s[4] = {T(0), T(0), T(0), T(0)};
-    for (std::size_t k = 0; k < KI; ++k) s[k % 4] += in(i, k);
+    T s[4] = {T(0), T(0), T(0), T(0)};  // the order move_planes adds in
+    for (std::size_t k = 0; k < KI; ++k) s[k < KI / 4 * 4 ? k % 4 : 0] += in(i, k);
     const T sum = (s[0] + s[1]) + (s[2] + s[3]);
     for (std::size_t k = 0; k < KO; ++k) worst = std::max(worst, std::fabs(double(out(i, k)) - double(sum + T(k))));
   }

@@ -14,20 +14,32 @@
 namespace rigidbatch::bench {
 namespace {
 
-// Sums in a few independent chains, so that adds do not become the bottleneck of a 24-plane row.
+// Sums in four independent chains held in registers, so that adds do not become the bottleneck
+// of a 24-plane row; the plane pointers are copied to local arrays, which no store can alias.
 // Large calls prefetch their inputs 2 KiB ahead and stream their outputs, as the library does.
-#define RB_MOVE_PLANES_BODY(V, W, load, store, stream_store, add, set1)                    \
-  for (std::size_t i = 0; i < n; i += W) {                                                 \
-    if (stream)                                                                            \
-      for (std::size_t k = 0; k < ni; ++k) __builtin_prefetch(in[k] + i + 2048 / sizeof(T)); \
-    V s[4] = {set1(T(0)), set1(T(0)), set1(T(0)), set1(T(0))};                            \
-    for (std::size_t k = 0; k < ni; ++k) s[k % 4] = add(s[k % 4], load(in[k] + i));        \
-    const V sum = add(add(s[0], s[1]), add(s[2], s[3]));                                   \
-    if (stream)                                                                            \
-      for (std::size_t k = 0; k < no; ++k) stream_store(out[k] + i, add(sum, set1(T(k)))); \
-    else                                                                                   \
-      for (std::size_t k = 0; k < no; ++k) store(out[k] + i, add(sum, set1(T(k))));        \
-  }                                                                                        \
+#define RB_MOVE_PLANES_BODY(V, W, load, store, stream_store, add, set1)                     \
+  const T* src[64];                                                                         \
+  T* dst[64];                                                                               \
+  for (std::size_t k = 0; k < ni; ++k) src[k] = in[k];                                      \
+  for (std::size_t k = 0; k < no; ++k) dst[k] = out[k];                                     \
+  for (std::size_t i = 0; i < n; i += W) {                                                  \
+    if (stream)                                                                             \
+      for (std::size_t k = 0; k < ni; ++k) __builtin_prefetch(src[k] + i + 2048 / sizeof(T)); \
+    V s0 = set1(T(0)), s1 = s0, s2 = s0, s3 = s0;                                           \
+    std::size_t k = 0;                                                                      \
+    for (; k + 4 <= ni; k += 4) {                                                           \
+      s0 = add(s0, load(src[k] + i));                                                       \
+      s1 = add(s1, load(src[k + 1] + i));                                                   \
+      s2 = add(s2, load(src[k + 2] + i));                                                   \
+      s3 = add(s3, load(src[k + 3] + i));                                                   \
+    }                                                                                       \
+    for (; k < ni; ++k) s0 = add(s0, load(src[k] + i));                                     \
+    const V sum = add(add(s0, s1), add(s2, s3));                                            \
+    if (stream)                                                                             \
+      for (std::size_t j = 0; j < no; ++j) stream_store(dst[j] + i, add(sum, set1(T(j))));  \
+    else                                                                                    \
+      for (std::size_t j = 0; j < no; ++j) store(dst[j] + i, add(sum, set1(T(j))));         \
+  }                                                                                         \
   _mm_sfence();
 
 __attribute__((target("avx512f"))) void move_avx512(const float* const* in, std::size_t ni, float* const* out,
