@@ -170,6 +170,7 @@ void check_from_rot3(const std::string& isa) {
       ld rebuild = 0;
       for (std::size_t i = 0; i < n; ++i)
         rebuild = std::max(rebuild, (C::ref_to_rot3(vec3_of(element(e, i))) - mat3_of(element(R, i))).cwiseAbs().maxCoeff());
+      log_accuracy<T>(what + " rebuilt R", rebuild);
       EXPECT_LE(rebuild, 4 * bound<T>) << what << ": rebuilt R";
       // The angles themselves: the outer ones move by (departure of the rounded R from SO(3)) /
       // cos(middle) between equally valid formulas, so that comparison is scaled by
@@ -181,6 +182,7 @@ void check_from_rot3(const std::string& isa) {
             const ld c = std::cos(C::ref_from_rot3(mat3_of(element(R, i)))(1));
             return std::max(ld(1), 1 / std::max(c, ld(1e-30)));
           });
+      log_accuracy<T>(what + " angles from R", w.error);
       EXPECT_LE(w.error, bound<T>) << what << ": " << w.describe();
       expect_in_range(e, what);
     }
@@ -239,6 +241,7 @@ void check_from_quat(const std::string& isa) {
       // near-lock entries without cancellation): the plain bound, no condition factor.
       const worst_case w = compare_angles(
           e, [&](std::size_t i) { return C::ref_from_quat(quat_of(element(q, i))); }, [](std::size_t) { return ld(1); });
+      log_accuracy<T>(what + " angles from q", w.error);
       EXPECT_LE(w.error, bound<T>) << what << ": " << w.describe();
       ld rebuild = 0;
       for (std::size_t i = 0; i < n; ++i)
@@ -246,6 +249,7 @@ void check_from_quat(const std::string& isa) {
                                         .cwiseAbs()
                                         .maxCoeff());
       // Angles rounded to T, each moving R by up to its rounding: a few units of the bound.
+      log_accuracy<T>(what + " rebuilt R", rebuild);
       EXPECT_LE(rebuild, 4 * bound<T>) << what << ": rebuilt R";
       expect_in_range(e, what);
     }

@@ -420,12 +420,14 @@ void check_slerp(const std::string& isa) {
     quat_batch<T> q(n);
     quat_slerp(components<4>(x, 0), components<4>(x, 4), components<1>(x, 8), q);
     const worst_case w = compare_slerp(x, q);
+    log_accuracy<T>("slerp size-" + std::to_string(n), w.error);
     EXPECT_LE(w.error, bound<T>) << "size " << n << ": " << w.describe();
   }
   // The edge rows at the end (all angles, both signs, t endpoints).
   quat_batch<T> q(in.size());
   quat_slerp(components<4>(in, 0), components<4>(in, 4), components<1>(in, 8), q);
   const worst_case w = compare_slerp(in, q);
+  log_accuracy<T>("slerp all-rows", w.error);
   EXPECT_LE(w.error, bound<T>) << "all rows: " << w.describe();
   // One t for every pair.
   for (T t : {T(0), T(0.3), T(1)}) {
