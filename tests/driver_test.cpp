@@ -1,13 +1,18 @@
 // The shared driver: results independent of thread count and chunking, in-place use, tails.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
 
 #include "rigidbatch/dispatch.hpp"
+#include "rigidbatch/euler.hpp"
+#include "rigidbatch/quat.hpp"
+#include "rigidbatch/se3.hpp"
 #include "rigidbatch/so3.hpp"
 #include "support/isa_test.hpp"
+#include "support/se3_inputs.hpp"
 #include "support/so3_inputs.hpp"
 
 namespace rigidbatch::test {
@@ -169,6 +174,51 @@ void check_fma_order(const std::string& isa) {
 TEST_P(Driver, FusedMultiplyAddsAreTheOnesWritten) {
   check_fma_order<float>(GetParam());
   check_fma_order<double>(GetParam());
+}
+
+// With every fused multiply-add the one written, AVX2 and AVX-512 compute the same bits: the
+// same formulas in the same order, only the register width differs. (Not beyond theta = pi in
+// float, where so3_exp and se3_exp reduce the angle through xsimd's sincos, whose float
+// versions differ between the two.)
+template <class T>
+void check_avx2_matches_avx512() {
+  const std::size_t n = 4099;
+  const auto phi = random_rotation_vectors<T>(n, pi_ld, 41);
+  const auto xi = random_twists<T>(n, pi_ld, 42);
+  const auto R = random_rotations<T>(n, 43);
+  const auto g = random_poses<T>(n, 44);
+  struct results {
+    rot3_batch<T> R;
+    vec3_batch<T> phi, zyx;
+    pose_batch<T> g;
+    twist_batch<T> xi;
+    quat_batch<T> q;
+  };
+  results r[2];
+  const char* isas[2] = {"avx2", "avx512"};
+  for (int j = 0; j < 2; ++j) {
+    force_isa(isas[j]);
+    r[j] = {rot3_batch<T>(n), vec3_batch<T>(n), vec3_batch<T>(n), pose_batch<T>(n), twist_batch<T>(n), quat_batch<T>(n)};
+    so3_exp(phi, r[j].R);
+    so3_log(R, r[j].phi);
+    rot3_to_euler_zyx(R, r[j].zyx);
+    se3_exp(xi, r[j].g);
+    se3_log(g, r[j].xi);
+    rot3_to_quat(R, r[j].q);
+  }
+  reset_isa();
+  EXPECT_TRUE(bit_identical(r[0].R, r[1].R)) << "so3_exp";
+  EXPECT_TRUE(bit_identical(r[0].phi, r[1].phi)) << "so3_log";
+  EXPECT_TRUE(bit_identical(r[0].zyx, r[1].zyx)) << "rot3_to_euler_zyx";
+  EXPECT_TRUE(bit_identical(r[0].g, r[1].g)) << "se3_exp";
+  EXPECT_TRUE(bit_identical(r[0].xi, r[1].xi)) << "se3_log";
+  EXPECT_TRUE(bit_identical(r[0].q, r[1].q)) << "rot3_to_quat";
+}
+TEST(Isas, Avx2AndAvx512GiveTheSameBits) {
+  const auto isas = available_isas();
+  if (std::find(isas.begin(), isas.end(), "avx512") == isas.end()) GTEST_SKIP() << "no AVX-512 here";
+  check_avx2_matches_avx512<float>();
+  check_avx2_matches_avx512<double>();
 }
 
 }  // namespace
