@@ -539,7 +539,8 @@ TEST(QuatErrors, MessagesNameTheFunctionAndArgument) {
   quat_view<float> into_array = a;
   into_array.plane[2] = xyzw.data() + 2;
   EXPECT_EQ(message_of([&] { quat_from_xyzw(xyzw.data(), 5, into_array); }),
-            "rigidbatch::quat_from_xyzw: 'xyzw' (5 quaternions, stride 4) overlaps plane 2 of 'q'");
+            "rigidbatch::quat_from_xyzw: output plane 2 of 'q' partly overlaps input 'xyzw' (5 structs of 4 "
+            "scalars) (in-place use needs the very same plane)");
   EXPECT_EQ(message_of([&] { quat_from_xyzw(xyzw.data(), 5, a); }), "(no exception)");
 }
 

@@ -69,12 +69,19 @@ void check_arguments(const char* function, std::initializer_list<input_arg<T>> i
   for (const auto& a : inputs) check_size(a.name, a.size);
   for (const auto& a : outputs) check_size(a.name, a.size);
   if (n == 0) return;
-  for (const auto& a : inputs)
+  // An argument with strides is one array of structs (aos_planes): it is named as the array, a
+  // view by its plane.
+  auto where = [&](const auto& a, std::size_t k) {
+    if (!a.strides) return plane_name(a.name, k);
+    return quoted(a.name) + " (" + std::to_string(n) + " structs of " + std::to_string(a.strides[k]) + " scalars)";
+  };
+  auto check_null = [&](const auto& a) {
     for (std::size_t k = 0; k < a.components; ++k)
-      if (!a.planes[k]) fail(function, plane_name(a.name, k) + " is null (size " + std::to_string(n) + ")");
-  for (const auto& a : outputs)
-    for (std::size_t k = 0; k < a.components; ++k)
-      if (!a.planes[k]) fail(function, plane_name(a.name, k) + " is null (size " + std::to_string(n) + ")");
+      if (!a.planes[k])
+        fail(function, (a.strides ? quoted(a.name) : plane_name(a.name, k)) + " is null (size " + std::to_string(n) + ")");
+  };
+  for (const auto& a : inputs) check_null(a);
+  for (const auto& a : outputs) check_null(a);
 
   auto stride = [](const auto& a, std::size_t k) { return a.strides ? a.strides[k] : std::size_t(1); };
   for (auto a = outputs.begin(); a != outputs.end(); ++a) {
@@ -83,14 +90,13 @@ void check_arguments(const char* function, std::initializer_list<input_arg<T>> i
       for (auto b = a; b != outputs.end(); ++b)
         for (std::size_t j = (b == a ? k + 1 : 0); j < b->components; ++j)
           if (share_memory<T>(ea, extent_of(b->planes[j], stride(*b, j), n)))
-            fail(function, "output " + plane_name(a->name, k) + " overlaps output " +
-                               plane_name(b->name, j));
+            fail(function, "output " + where(*a, k) + " overlaps output " + where(*b, j));
       for (const auto& i : inputs)
         for (std::size_t j = 0; j < i.components; ++j) {
           const bool same = a->planes[k] == i.planes[j] && stride(*a, k) == stride(i, j);
           if (!same && share_memory<T>(ea, extent_of(i.planes[j], stride(i, j), n)))
-            fail(function, "output " + plane_name(a->name, k) + " partly overlaps input " +
-                               plane_name(i.name, j) + " (in-place use needs the very same plane)");
+            fail(function, "output " + where(*a, k) + " partly overlaps input " + where(i, j) +
+                               " (in-place use needs the very same plane)");
         }
     }
   }
