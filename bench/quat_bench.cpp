@@ -20,10 +20,6 @@
 namespace rigidbatch::bench {
 namespace {
 
-template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
-template <class T> using V4 = Eigen::Matrix<T, 4, 1>;
-template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
-template <class T> using Q = Eigen::Quaternion<T>;
 
 // Unit quaternions of random rotations with angles up to max_angle (w >= 0).
 template <class T>
@@ -335,8 +331,7 @@ void register_layouts() {
   for (std::size_t n : batch_sizes()) {
     const std::string tail = std::string("/") + type_name<T>() + "/" + std::to_string(n);
     auto reg = [](const std::string& name, auto fn) { timed(benchmark::RegisterBenchmark(name.c_str(), fn)); };
-    // Baseline loops, the same on every ISA: one row, on the baseline.
-    for (const std::string isa : {"sse2"}) {
+    for (const std::string& isa : compiled_isas()) {
       reg("quat_from_xyzw/rigidbatch/" + isa + tail, [n, isa](benchmark::State& state) {
         if (!set_isa_or_skip(state, isa)) return;
         auto f = layout_fixture<T>(n);

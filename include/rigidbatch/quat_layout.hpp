@@ -4,8 +4,8 @@
 //   xyzw interleaved: x0 y0 z0 w0 x1 y1 z1 w1 ... (ROS messages, scipy, Eigen::Quaternion)
 //   with a stride: n structs of `stride` scalars with x y z w at the start, e.g. TUM trajectory
 //   rows "t px py pz qx qy qz qw" are stride 8 from &row[0][4]. Padding is neither read nor written.
-// Conversions are transposing loops in baseline code (4x4 register blocks for packed xyzw), on
-// threads for large batches: bound by memory traffic on every ISA. Values are copied exactly (no
+// Conversions run per ISA through the staged driver (packed xyzw transposed as whole structs),
+// on threads for large batches: bound by memory traffic. Values are copied exactly (no
 // normalisation, no sign change). rigidbatch::error, thrown before anything is written: sizes,
 // null pointers with n > 0, a stride below 4, and an array that overlaps a plane.
 #include <cstddef>

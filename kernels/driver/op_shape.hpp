@@ -20,4 +20,8 @@ struct op_shape {
 // bit-identical to the SoA kernel.
 struct affine_xyz {};
 
+// Tag for an operation whose outputs are its inputs (a layout conversion): the driver moves
+// arrays of structs straight to and from SoA planes without running a kernel.
+struct plane_copy {};
+
 }  // namespace rigidbatch::detail

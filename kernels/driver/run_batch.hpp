@@ -121,50 +121,85 @@ constexpr std::size_t staging_tile() {
   return std::max(W, fit / W * W);
 }
 
-// xyz structs of S scalars (packed xyz: 3, 16-byte points: 4) to and from three SoA rows. With S
-// a constant the compiler vectorises these with permutes: the general strided loops below run
+// The first C scalars of structs of S scalars (packed xyz: 3 of 3; 16-byte points: 3 of 4;
+// x y z w quaternions: 4 of 4) to and from C SoA rows, row c holding scalar c. With S and C
+// constants the compiler vectorises these with permutes: the general strided loops below run
 // element by element and cost several times the kernel itself.
 // Like everything compiled per ISA, these are templates on the arch, so that each ISA object has
 // its own copy (tests/objects/isa_weak_symbols_are_private.sh).
-template <class Arch, std::size_t S, class T>
-void gather_xyz(const T* p, std::size_t m, T* x, T* y, T* z) {
-  for (std::size_t j = 0; j < m; ++j) {
-    x[j] = p[S * j];
-    y[j] = p[S * j + 1];
-    z[j] = p[S * j + 2];
-  }
+template <class Arch, std::size_t S, std::size_t C, class T>
+void gather_structs(const T* p, std::size_t m, T* const* rows) {
+  T* r[C];
+  RB_UNROLL for (std::size_t c = 0; c < C; ++c) r[c] = rows[c];
+  for (std::size_t j = 0; j < m; ++j)
+    RB_UNROLL for (std::size_t c = 0; c < C; ++c) r[c][j] = p[S * j + c];
 }
-template <class Arch, std::size_t S, class T>
-void scatter_xyz(const T* x, const T* y, const T* z, std::size_t m, T* p) {
-  for (std::size_t j = 0; j < m; ++j) {
-    p[S * j] = x[j];
-    p[S * j + 1] = y[j];
-    p[S * j + 2] = z[j];
-  }
+template <class Arch, std::size_t S, std::size_t C, class T>
+void scatter_structs(const T* const* rows, std::size_t m, T* p) {
+  const T* r[C];
+  RB_UNROLL for (std::size_t c = 0; c < C; ++c) r[c] = rows[c];
+  for (std::size_t j = 0; j < m; ++j)
+    RB_UNROLL for (std::size_t c = 0; c < C; ++c) p[S * j + c] = r[c][j];
 }
 
-// dst[0, count) = src[0, count) (src register-aligned): streaming stores where dst is
-// register-aligned, plain ones for the rest.
+// dst[0, count) = src[0, count): streaming stores from the first register-aligned scalar of dst
+// on, plain copies before it and for the rest.
 template <class Arch, class T>
 void copy_streaming(const T* src, std::size_t count, T* dst) {
   using B = xsimd::batch<T, Arch>;
   constexpr std::size_t W = B::size;
+  const auto misaligned = reinterpret_cast<std::uintptr_t>(dst) % (W * sizeof(T));
   std::size_t i = 0;
-  if (reinterpret_cast<std::uintptr_t>(dst) % (W * sizeof(T)) == 0)
-    for (; i + W <= count; i += W) store_stream(B::load_aligned(src + i), dst + i);
+  if (misaligned % sizeof(T) == 0) {
+    i = std::min(count, misaligned ? (W * sizeof(T) - misaligned) / sizeof(T) : 0);
+    std::memcpy(dst, src, i * sizeof(T));
+    for (; i + W <= count; i += W) store_stream(B::load_unaligned(src + i), dst + i);
+  }
   std::memcpy(dst + i, src + i, (count - i) * sizeof(T));
 }
 
-// The stride of a side whose planes are x, y, z of one array of structs of 3 or 4 scalars
-// (plane k at base + k, all with one stride), else 0.
+// A side whose planes are the first `count` (3 or 4) scalars, in any order, of one array of
+// structs of 3 or 4 scalars (xyz, 16-byte points, x y z w quaternions): the struct's size, the
+// array's start, and each plane's offset in the struct. stride 0 when the side is not one.
+template <class P>
+struct struct_side {
+  std::size_t stride = 0;
+  P* base = nullptr;
+  std::size_t offset[4] = {};
+  bool is_xyz() const { return stride && offset[0] == 0 && offset[1] == 1 && offset[2] == 2; }
+};
 template <class Arch, class P>
-std::size_t xyz_struct_stride(P const* planes, const std::size_t* strides, std::size_t count) {
-  if (count != 3 || !strides) return 0;
+struct_side<P> find_struct_side(P* const* planes, const std::size_t* strides, std::size_t count) {
+  struct_side<P> side;
+  if ((count != 3 && count != 4) || !strides) return side;
   const std::size_t s = strides[0];
-  if (s != 3 && s != 4) return 0;
-  for (std::size_t k = 1; k < 3; ++k)
-    if (strides[k] != s || planes[k] != planes[0] + k) return 0;
-  return s;
+  if ((s != 3 && s != 4) || count > s) return side;
+  P* base = planes[0];
+  for (std::size_t k = 0; k < count; ++k) {
+    if (strides[k] != s) return side;
+    base = std::min(base, planes[k]);
+  }
+  bool seen[4] = {};
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto off = static_cast<std::size_t>(planes[k] - base);
+    if (off >= count || seen[off]) return side;
+    seen[off] = true;
+    side.offset[k] = off;
+  }
+  side.stride = s;
+  side.base = base;
+  return side;
+}
+
+// f<S, C>() for the struct layouts find_struct_side recognises.
+template <std::size_t C, class F>
+void with_struct_shape(std::size_t stride, F&& f) {
+  if constexpr (C == 3) {
+    if (stride == 3) f(std::integral_constant<std::size_t, 3>{});
+    else f(std::integral_constant<std::size_t, 4>{});
+  } else if constexpr (C == 4) {
+    f(std::integral_constant<std::size_t, 4>{});
+  }
 }
 
 template <class Op, class T, class Arch>
@@ -178,30 +213,30 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
   T* dst[at_least_one<NO>];
   auto in_stride = [&](std::size_t k) { return a.in_stride ? a.in_stride[k] : 1; };
   auto out_stride = [&](std::size_t k) { return a.out_stride ? a.out_stride[k] : 1; };
-  const std::size_t in_xyz = xyz_struct_stride<Arch>(a.in, a.in_stride, NI);
-  const std::size_t out_xyz = xyz_struct_stride<Arch>(a.out, a.out_stride, NO);
-  // Packed xyz output streams out of an L1 tile when the array starts 64-byte aligned (every tile
-  // then starts register-aligned: tiles are whole registers of structs).
-  const bool stream_xyz =
-      a.stream && out_xyz == 3 && reinterpret_cast<std::uintptr_t>(a.out[0]) % 64 == 0;
-  // Packed xyz output of a large call: interleaved in L1 first, then streamed out whole.
-  alignas(64) T aos_tile[3 * tile];
+  const struct_side<const T> in_s = find_struct_side<Arch>(a.in, a.in_stride, NI);
+  const struct_side<T> out_s = find_struct_side<Arch>(a.out, a.out_stride, NO);
+  // Whole structs (no padding) stream out of an L1 tile.
+  const bool stream_structs = a.stream && out_s.stride == NO;
+  alignas(64) T aos_tile[4 * tile];
+  T* in_rows[at_least_one<NI>];
+  T* out_rows[at_least_one<NO>];
+  for (std::size_t k = 0; k < NI; ++k) in_rows[k] = in_tile[k];
+  for (std::size_t k = 0; k < NO; ++k) out_rows[k] = out_tile[k];
 
   for (std::size_t first = 0; first < n; first += tile) {
     const std::size_t m = std::min(tile, n - first);
     // Contiguous planes are used where they are; strided ones are gathered into the tile.
-    if (in_xyz) {
-      const T* p = a.in[0] + first * in_xyz;
+    if (in_s.stride) {
+      const T* p = in_s.base + first * in_s.stride;
       // The gather is a tight loop of loads that the hardware prefetchers, which stop at page
       // boundaries, do not keep ahead of: ask for the next tile's lines while this one is used.
       if (first + tile < n) {
-        const char* next = reinterpret_cast<const char*>(p + tile * in_xyz);
-        const std::size_t bytes = std::min(tile, n - first - tile) * in_xyz * sizeof(T);
+        const char* next = reinterpret_cast<const char*>(p + tile * in_s.stride);
+        const std::size_t bytes = std::min(tile, n - first - tile) * in_s.stride * sizeof(T);
         for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(next + b);
       }
-      if (in_xyz == 3) gather_xyz<Arch, 3>(p, m, in_tile[0], in_tile[1 % NI], in_tile[2 % NI]);
-      else gather_xyz<Arch, 4>(p, m, in_tile[0], in_tile[1 % NI], in_tile[2 % NI]);
-      for (std::size_t k = 0; k < NI; ++k) src[k] = in_tile[k];
+      with_struct_shape<NI>(in_s.stride, [&](auto S) { gather_structs<Arch, S(), NI>(p, m, in_rows); });
+      for (std::size_t k = 0; k < NI; ++k) src[k] = in_tile[in_s.offset[k]];
     } else {
       for (std::size_t k = 0; k < NI; ++k) {
         const std::size_t s = in_stride(k);
@@ -214,19 +249,21 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
         src[k] = in_tile[k];
       }
     }
-    for (std::size_t k = 0; k < NO; ++k)
-      dst[k] = (!out_xyz && out_stride(k) == 1) ? a.out[k] + first : out_tile[k];
+    for (std::size_t k = 0; k < NO; ++k) {
+      if (out_s.stride) dst[k] = out_tile[out_s.offset[k]];
+      else dst[k] = out_stride(k) == 1 ? a.out[k] + first : out_tile[k];
+    }
     run_contiguous<Op, T, Arch>(src, a.uniform, dst, m);
-    if (out_xyz) {
-      T* p = a.out[0] + first * out_xyz;
-      if (stream_xyz) {
-        scatter_xyz<Arch, 3>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, aos_tile);
-        copy_streaming<Arch>(aos_tile, 3 * m, p);
-      } else if (out_xyz == 3) {
-        scatter_xyz<Arch, 3>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, p);
-      } else {
-        scatter_xyz<Arch, 4>(out_tile[0], out_tile[1 % NO], out_tile[2 % NO], m, p);
-      }
+    if (out_s.stride) {
+      T* p = out_s.base + first * out_s.stride;
+      with_struct_shape<NO>(out_s.stride, [&](auto S) {
+        if (stream_structs) {
+          scatter_structs<Arch, S(), NO>(out_rows, m, aos_tile);
+          copy_streaming<Arch>(aos_tile, S() * m, p);
+        } else {
+          scatter_structs<Arch, S(), NO>(out_rows, m, p);
+        }
+      });
       continue;
     }
     for (std::size_t k = 0; k < NO; ++k) {
@@ -236,7 +273,55 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
       for (std::size_t j = 0; j < m; ++j) p[j * s] = out_tile[k][j];
     }
   }
-  if (stream_xyz) stream_fence<Arch>();
+  if (stream_structs) stream_fence<Arch>();
+}
+
+// A plane_copy operation between one array of 3- or 4-scalar structs and contiguous SoA planes:
+// whole structs transposed straight into (or out of) the planes, a tile at a time, with no
+// kernel and no staging copy. A large array of whole structs streams out through an L1 tile.
+template <class Op, class T, class Arch>
+bool run_struct_copy(const batch_args<T>& a, std::size_t n) {
+  constexpr std::size_t K = Op::inputs;
+  if constexpr (K == 3 || K == 4) {
+    const auto in_s = find_struct_side<Arch>(a.in, a.in_stride, K);
+    const auto out_s = find_struct_side<Arch>(a.out, a.out_stride, K);
+    constexpr std::size_t tile = 1024;
+    if (in_s.stride && !a.out_stride) {
+      T* rows[K];
+      for (std::size_t k = 0; k < K; ++k) rows[in_s.offset[k]] = a.out[k];
+      with_struct_shape<K>(in_s.stride, [&](auto S) {
+        for (std::size_t first = 0; first < n; first += tile) {
+          T* r[K];
+          for (std::size_t c = 0; c < K; ++c) r[c] = rows[c] + first;
+          gather_structs<Arch, S(), K>(in_s.base + first * S(), std::min(tile, n - first), r);
+        }
+      });
+      return true;
+    }
+    if (out_s.stride && !a.in_stride) {
+      const T* rows[K];
+      for (std::size_t k = 0; k < K; ++k) rows[out_s.offset[k]] = a.in[k];
+      const bool stream = a.stream && out_s.stride == K;
+      with_struct_shape<K>(out_s.stride, [&](auto S) {
+        alignas(64) T aos_tile[S() * tile];
+        for (std::size_t first = 0; first < n; first += tile) {
+          const std::size_t m = std::min(tile, n - first);
+          const T* r[K];
+          for (std::size_t c = 0; c < K; ++c) r[c] = rows[c] + first;
+          T* p = out_s.base + first * S();
+          if (stream) {
+            scatter_structs<Arch, S(), K>(r, m, aos_tile);
+            copy_streaming<Arch>(aos_tile, S() * m, p);
+          } else {
+            scatter_structs<Arch, S(), K>(r, m, p);
+          }
+        }
+      });
+      if (stream) stream_fence<Arch>();
+      return true;
+    }
+  }
+  return false;
 }
 
 // An affine_xyz operation on one array of xyz structs of S scalars, read and written in place of
@@ -288,11 +373,15 @@ void run_batch(const batch_args<T>& a, std::size_t n) {
     run_contiguous<Op, T, Arch>(a.in, a.uniform, a.out, n, a.stream);
     return;
   }
+  if constexpr (std::is_base_of_v<plane_copy, Op>)
+    if (run_struct_copy<Op, T, Arch>(a, n)) return;
   if constexpr (std::is_base_of_v<affine_xyz, Op>) {
-    const std::size_t s = xyz_struct_stride<Arch>(a.in, a.in_stride, 3);
-    // Same struct size on both sides, and the output either the input itself or apart from it
-    // (checked_call rejects partial overlap).
-    if (s != 0 && s == xyz_struct_stride<Arch>(a.out, a.out_stride, 3)) {
+    const auto in_s = find_struct_side<Arch>(a.in, a.in_stride, 3);
+    const auto out_s = find_struct_side<Arch>(a.out, a.out_stride, 3);
+    const std::size_t s = in_s.stride;
+    // x y z in order and the same struct size on both sides; the output is either the input
+    // itself or apart from it (checked_call rejects partial overlap).
+    if (in_s.is_xyz() && out_s.is_xyz() && s == out_s.stride) {
       if (s == 3) return run_affine_structs<Op, T, Arch, 3>(a, n);
       if constexpr (affine_structs<T, Arch, 4>::supported)
         if (s == 4) return run_affine_structs<Op, T, Arch, 4>(a, n);

@@ -7,7 +7,7 @@
 namespace rigidbatch::detail {
 
 template <std::size_t K>
-struct copy_op : op_shape<K, K> {
+struct copy_op : op_shape<K, K>, plane_copy {
   template <class B>
   RB_KERNEL static void apply(const B* in, const B*, B* out) {
     RB_UNROLL for (std::size_t k = 0; k < K; ++k) out[k] = in[k];
