@@ -17,10 +17,6 @@
 namespace rigidbatch::bench {
 namespace {
 
-template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
-template <class T> using V4 = Eigen::Matrix<T, 4, 1>;
-template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
-template <class T> using Q = Eigen::Quaternion<T>;
 
 // Outer angles in [-3.1, 3.1], middle in [-1.55, 1.55]: no angle within rounding of +-pi or of
 // gimbal lock, where equally right answers differ and the result check would flag them.

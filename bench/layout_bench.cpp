@@ -13,8 +13,6 @@
 namespace rigidbatch::bench {
 namespace {
 
-template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
-template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
 
 // The copy's own reference: the identity.
 template <class T, std::size_t K>

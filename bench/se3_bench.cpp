@@ -17,7 +17,6 @@
 namespace rigidbatch::bench {
 namespace {
 
-template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
 template <class T> using V6 = Eigen::Matrix<T, 6, 1>;
 template <class T> using Iso = Eigen::Transform<T, 3, Eigen::Isometry>;
 template <class T> using Pose = reference::Pose<T>;

@@ -13,8 +13,6 @@
 namespace rigidbatch::bench {
 namespace {
 
-template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
-template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
 
 template <class T, std::size_t K>
 std::vector<V3<T>> aos_vec3(const soa_batch<T, K>& b, std::size_t first = 0) {

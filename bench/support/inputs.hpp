@@ -2,6 +2,7 @@
 // Random benchmark inputs (not a short repeating pattern, so branchy peers are not flattered by a
 // branch predictor that has learned it).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -13,6 +14,12 @@
 namespace rigidbatch::bench {
 
 using test::join;
+
+// The Eigen types the peer loops use.
+template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
+template <class T> using V4 = Eigen::Matrix<T, 4, 1>;
+template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
+template <class T> using Q = Eigen::Quaternion<T>;
 
 template <class T>
 soa_batch<T, 3> random_rotation_vectors(std::size_t n, std::uint64_t seed, double max_angle = M_PI) {

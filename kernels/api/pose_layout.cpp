@@ -3,7 +3,6 @@
 // se3_layout benchmark rows); (translation, quaternion) goes through register kernels.
 #include "rigidbatch/pose_layout.hpp"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -43,23 +42,6 @@ void check_array(const char* function, const char* array_name, const T* array, s
     if (a < p + n * sizeof(S) && p < a + a_bytes)
       throw error(f + "'" + array_name + "' (" + std::to_string(n) + " poses of " + std::to_string(per_pose) +
                   " scalars) overlaps plane " + std::to_string(k) + " of '" + view_name + "'");
-  }
-}
-
-// body(first, count) over the batch, on threads for large batches, in the driver's fixed chunks.
-template <class Body>
-void for_chunks(std::size_t n, Body body) {
-  const int threads = detail::threads_for(n);
-  if (threads <= 1) {
-    body(std::size_t(0), n);
-    return;
-  }
-  const std::size_t chunk = detail::parallel_chunk;
-  const auto chunks = static_cast<std::int64_t>((n + chunk - 1) / chunk);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::int64_t c = 0; c < chunks; ++c) {
-    const std::size_t first = static_cast<std::size_t>(c) * chunk;
-    body(first, std::min(chunk, n - first));
   }
 }
 
@@ -191,12 +173,12 @@ void planes_to_aos_any(const T* const* planes, T* m, std::size_t first, std::siz
 template <class L, class T>
 void from_aos(const char* function, const char* name, const T* m, pose_view<T> g) {
   check_array(function, name, m, L::per_pose, "g", g);
-  for_chunks(g.size, [&](std::size_t first, std::size_t count) { aos_to_planes_any<L>(m, g.plane.data(), first, count); });
+  detail::for_each_chunk(g.size, [&](std::size_t first, std::size_t count) { aos_to_planes_any<L>(m, g.plane.data(), first, count); });
 }
 template <class L, class T>
 void to_aos(const char* function, const char* name, const_pose_view<T> g, T* m) {
   check_array(function, name, m, L::per_pose, "g", g);
-  for_chunks(g.size, [&](std::size_t first, std::size_t count) { planes_to_aos_any<L>(g.plane.data(), m, first, count); });
+  detail::for_each_chunk(g.size, [&](std::size_t first, std::size_t count) { planes_to_aos_any<L>(g.plane.data(), m, first, count); });
 }
 
 template <class T>

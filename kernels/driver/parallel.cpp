@@ -26,16 +26,8 @@ int threads_for(std::size_t n) {
 template <class T>
 void run_parallel(kernel_fn<T> fn, const batch_args<T>& args, std::size_t n_in, std::size_t n_out,
                   std::size_t n) {
-  const int threads = threads_for(n);
-  if (threads <= 1) {
-    fn(args, n);
-    return;
-  }
-  const std::int64_t chunks = static_cast<std::int64_t>((n + parallel_chunk - 1) / parallel_chunk);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::int64_t c = 0; c < chunks; ++c) {
-    const std::size_t first = static_cast<std::size_t>(c) * parallel_chunk;
-    const std::size_t count = std::min(parallel_chunk, n - first);
+  for_each_chunk(n, [&](std::size_t first, std::size_t count) {
+    if (count == n) return fn(args, n);
     const T* in_c[max_planes];
     T* out_c[max_planes];
     for (std::size_t k = 0; k < n_in; ++k) in_c[k] = args.in[k] + first * (args.in_stride ? args.in_stride[k] : 1);
@@ -44,7 +36,7 @@ void run_parallel(kernel_fn<T> fn, const batch_args<T>& args, std::size_t n_in, 
     // streaming stores; each thread fences its own before the region's closing barrier.
     const batch_args<T> chunk{in_c, args.in_stride, args.uniform, out_c, args.out_stride, args.stream};
     fn(chunk, count);
-  }
+  });
 }
 
 template void run_parallel<float>(kernel_fn<float>, const batch_args<float>&, std::size_t, std::size_t,
