@@ -213,8 +213,12 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
   T* dst[at_least_one<NO>];
   auto in_stride = [&](std::size_t k) { return a.in_stride ? a.in_stride[k] : 1; };
   auto out_stride = [&](std::size_t k) { return a.out_stride ? a.out_stride[k] : 1; };
-  const struct_side<const T> in_s = find_struct_side<Arch>(a.in, a.in_stride, NI);
-  const struct_side<T> out_s = find_struct_side<Arch>(a.out, a.out_stride, NO);
+  // Only 3 or 4 planes can be one array of structs (find_struct_side).
+  constexpr bool in_may_be_structs = NI == 3 || NI == 4, out_may_be_structs = NO == 3 || NO == 4;
+  struct_side<const T> in_s;
+  struct_side<T> out_s;
+  if constexpr (in_may_be_structs) in_s = find_struct_side<Arch>(a.in, a.in_stride, NI);
+  if constexpr (out_may_be_structs) out_s = find_struct_side<Arch>(a.out, a.out_stride, NO);
   // Whole structs (no padding) stream out of an L1 tile.
   const bool stream_structs = a.stream && out_s.stride == NO;
   alignas(64) T aos_tile[4 * tile];
@@ -226,7 +230,7 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
   for (std::size_t first = 0; first < n; first += tile) {
     const std::size_t m = std::min(tile, n - first);
     // Contiguous planes are used where they are; strided ones are gathered into the tile.
-    if (in_s.stride) {
+    if (in_may_be_structs && in_s.stride) {
       const T* p = in_s.base + first * in_s.stride;
       // The gather is a tight loop of loads that the hardware prefetchers, which stop at page
       // boundaries, do not keep ahead of: ask for the next tile's lines while this one is used.
@@ -236,7 +240,7 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
         for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(next + b);
       }
       with_struct_shape<NI>(in_s.stride, [&](auto S) { gather_structs<Arch, S(), NI>(p, m, in_rows); });
-      for (std::size_t k = 0; k < NI; ++k) src[k] = in_tile[in_s.offset[k]];
+      for (std::size_t k = 0; k < std::min<std::size_t>(NI, 4); ++k) src[k] = in_tile[in_s.offset[k]];
     } else {
       for (std::size_t k = 0; k < NI; ++k) {
         const std::size_t s = in_stride(k);
@@ -249,12 +253,11 @@ void run_staged(const batch_args<T>& a, std::size_t n) {
         src[k] = in_tile[k];
       }
     }
-    for (std::size_t k = 0; k < NO; ++k) {
-      if (out_s.stride) dst[k] = out_tile[out_s.offset[k]];
-      else dst[k] = out_stride(k) == 1 ? a.out[k] + first : out_tile[k];
-    }
+    for (std::size_t k = 0; k < NO; ++k) dst[k] = out_stride(k) == 1 ? a.out[k] + first : out_tile[k];
+    if (out_may_be_structs && out_s.stride)
+      for (std::size_t k = 0; k < std::min<std::size_t>(NO, 4); ++k) dst[k] = out_tile[out_s.offset[k]];
     run_contiguous<Op, T, Arch>(src, a.uniform, dst, m);
-    if (out_s.stride) {
+    if (out_may_be_structs && out_s.stride) {
       T* p = out_s.base + first * out_s.stride;
       with_struct_shape<NO>(out_s.stride, [&](auto S) {
         if (stream_structs) {
