@@ -66,7 +66,14 @@ foreach(ISA IN LISTS RIGIDBATCH_ISAS)
     # AddressSanitizer's stack instrumentation of the fully inlined kernels takes GCC ~5 minutes
     # per ISA object; without it (8 s) every access to the batches themselves, which live on the
     # heap, is still checked.
-    list(APPEND isa_options -Wno-maybe-uninitialized --param=asan-stack=0 -fno-sanitize-address-use-after-scope)
+    # UndefinedBehaviorSanitizer's null, alignment and pointer-overflow checks on every pointer
+    # access of the inlined kernels quadruple their compile time (quat, AVX-512: 107 s of CPU
+    # against 27 s without null and alignment; chain, AVX2: pointer-overflow alone 32 s of 87).
+    # The planes reach the kernels only through the baseline's argument checks (non-null,
+    # extents), the kernels load them with xsimd's unaligned loads, and AddressSanitizer still
+    # checks every access they make.
+    list(APPEND isa_options -Wno-maybe-uninitialized --param=asan-stack=0 -fno-sanitize-address-use-after-scope
+         -fno-sanitize=alignment,null,pointer-overflow)
   endif()
   target_compile_options(rigidbatch_isa_${ISA} PRIVATE ${isa_options})
   target_include_directories(rigidbatch_isa_${ISA} PRIVATE ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}

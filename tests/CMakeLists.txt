@@ -7,6 +7,12 @@ include(GoogleTest)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(rigidbatch_tests ${test_sources} support/coverage.cpp)
 target_include_directories(rigidbatch_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+if(RIGIDBATCH_SANITIZE)
+  # The null and alignment checks on every pointer access of the inlined Eigen and GoogleTest code
+  # double the tests' compile time under the sanitizers (se3_test: 48 s of CPU against 25 s); the
+  # library's baseline code keeps them, and AddressSanitizer still checks every access.
+  target_compile_options(rigidbatch_tests PRIVATE -fno-sanitize=alignment,null)
+endif()
 target_link_libraries(rigidbatch_tests PRIVATE rigidbatch_eigen rigidbatch_trajectory GTest::gtest_main rigidbatch_warnings)
 # The real trajectories of the metrics tests (skipped, and said so, when the folder is absent).
 set(RIGIDBATCH_TRAJECTORY_DATA "${PROJECT_SOURCE_DIR}/../shared/data/trajectories" CACHE PATH
