@@ -8,8 +8,9 @@
 //   <op>/<peer>/<isa>/<type>/<N>    peers compiled for each ISA (bench/native/): `loop`, the plain
 //                                   loop on the same planes; `eigen_native`, Eigen built for it
 //   <op>/rigidbatch/<isa>/<type>/<N> the batch kernel on each ISA this CPU has
-// at N = 1 Ki, 16 Ki and 4 Mi elements, on random inputs. Every row checks its result against
-// the reference's before it times anything, and reports items/s and bytes/s.
+// at N = 1 Ki, 16 Ki and 4 Mi elements (or the op's own sizes), on random inputs. Every row
+// checks its result against the reference's before it times anything, and reports items/s and
+// bytes/s.
 #include <benchmark/benchmark.h>
 
 #include <cstddef>
@@ -96,6 +97,11 @@ struct soa_op {
   std::vector<native_peer<T, KI, KO>> native;
   // Memory traffic per element; defaults to (KI + KO) * sizeof(T).
   double bytes_per_element = 0;
+  // Batch sizes of its rows; empty: batch_sizes(). Fewer for ops that repeat another's shape and
+  // code path (the Euler sequences beyond xyz and zyx), where every row costs CI time.
+  std::vector<std::size_t> sizes;
+  // The traffic floor rows, which depend on the planes only: off where another op has the same.
+  bool traffic = true;
   // Max |got - want| / max(1, |want|) the result check accepts. The test suite holds the real
   // accuracy bounds; this only catches a broken or mis-dispatched kernel.
   double tolerance = sizeof(T) == 4 ? 1e-4 : 1e-10;

@@ -7,6 +7,7 @@
 #include "rigidbatch/dispatch.hpp"
 #include "rigidbatch/error.hpp"
 #include "rigidbatch/euler.hpp"
+#include "rigidbatch/euler_sequences.hpp"
 #include "rigidbatch/layout.hpp"
 #include "rigidbatch/operations.hpp"
 #include "rigidbatch/pose_layout.hpp"

@@ -2,6 +2,8 @@
 // The quaternion and Euler-angle operations as the driver sees them.
 #include "driver/op_shape.hpp"
 #include "quat/algebra.hpp"
+#include "quat/euler_axes.hpp"
+#include "quat/euler_axes_quat.hpp"
 #include "quat/euler_matrix.hpp"
 #include "quat/euler_quat.hpp"
 #include "quat/rotvec.hpp"
@@ -69,5 +71,30 @@ struct euler_zyx_to_quat_op : op_shape<3, 4> {
 struct quat_to_euler_zyx_op : op_shape<4, 3> {
   template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_to_euler_zyx(in, out); }
 };
+
+// The other Euler sequences: one operation template each way, named per sequence for ops.def.
+template <class Axes>
+struct euler_axes_to_rot3_op : op_shape<3, 9> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { euler_axes_to_rot3<Axes>(in, out); }
+};
+template <class Axes>
+struct rot3_to_euler_axes_op : op_shape<9, 3> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { rot3_to_euler_axes<Axes>(in, out); }
+};
+template <class Axes>
+struct euler_axes_to_quat_op : op_shape<3, 4> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { euler_axes_to_quat<Axes>(in, out); }
+};
+template <class Axes>
+struct quat_to_euler_axes_op : op_shape<4, 3> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { quat_to_euler_axes<Axes>(in, out); }
+};
+#define RB_EULER_SEQUENCE(name, a1, a2, a3)                                          \
+  using euler_##name##_to_rot3_op = euler_axes_to_rot3_op<euler_axes<a1, a2, a3>>; \
+  using rot3_to_euler_##name##_op = rot3_to_euler_axes_op<euler_axes<a1, a2, a3>>; \
+  using euler_##name##_to_quat_op = euler_axes_to_quat_op<euler_axes<a1, a2, a3>>; \
+  using quat_to_euler_##name##_op = quat_to_euler_axes_op<euler_axes<a1, a2, a3>>;
+#include "rigidbatch/euler_sequences.def"
+#undef RB_EULER_SEQUENCE
 
 }  // namespace rigidbatch::detail
