@@ -1,0 +1,331 @@
+"""Every generated function against scipy where scipy has it, else against numpy formulas
+(reference.py) or identities of the library's own operations; float and double, random and edge
+inputs. test_every_function_is_tested fails for a new operation without a test here."""
+
+import re
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation as SR
+
+import rigidbatch as rb
+import reference as ref
+from conftest import close, edge_rotvecs, random_quats, random_rotvecs
+
+TESTED = set()
+
+
+def covers(*names):
+    def mark(f):
+        TESTED.update(names)
+        return f
+    return mark
+
+
+EULER = re.compile(r"(euler_([xyz]{3})_to_(rot3|quat)|(rot3|quat)_to_euler_([xyz]{3}))")
+
+
+def test_every_function_is_tested():
+    functions = {op["function"] for op in rb.operations() if op["function"]}
+    untested = sorted(f for f in functions if f not in TESTED and not EULER.fullmatch(f))
+    assert not untested, f"functions without a test in test_functions.py: {untested}"
+
+
+def f64(a):
+    return np.asarray(a, dtype=np.float64)
+
+
+def rotations(rng, dtype, n=200):
+    r = np.concatenate([random_rotvecs(rng, n, np.float64), f64(edge_rotvecs(np.float64))])
+    return SR.from_rotvec(r)
+
+
+# SO(3).
+@covers("so3_exp", "so3_log")
+def test_so3_exp_log(rng, dtype):
+    phi = np.concatenate([random_rotvecs(rng, 300, dtype), edge_rotvecs(dtype)])
+    close(rb.so3_exp(phi), SR.from_rotvec(f64(phi)).as_matrix(), dtype)
+    m = SR.from_rotvec(f64(random_rotvecs(rng, 300, np.float64))).as_matrix()
+    close(rb.so3_log(m.astype(dtype)), SR.from_matrix(m).as_rotvec(), dtype, scale=8)
+    # Near pi, phi and -phi are both logarithms: compare exp(log R) with R.
+    edge = SR.from_rotvec(f64(edge_rotvecs(np.float64))).as_matrix().astype(dtype)
+    close(rb.so3_exp(rb.so3_log(edge)), edge, dtype, scale=4)
+
+
+@covers("so3_compose", "so3_inverse", "so3_apply")
+def test_so3_products(rng, dtype):
+    A = rotations(rng, dtype).as_matrix()
+    B = rotations(rng, dtype).as_matrix()
+    p = rng.normal(size=(len(A), 3)) * 10
+    Ad, Bd, pd = A.astype(dtype), B.astype(dtype), p.astype(dtype)
+    close(rb.so3_compose(Ad, Bd), f64(Ad) @ f64(Bd), dtype, scale=2)
+    close(rb.so3_inverse(Ad), np.swapaxes(f64(Ad), 1, 2), dtype, scale=0)
+    close(rb.so3_apply(Ad, pd), ref.mv(f64(Ad), f64(pd)), dtype, scale=4)
+    close(rb.so3_apply(Ad[0], pd), f64(pd) @ f64(Ad[0]).T, dtype, scale=4)
+
+
+# Quaternions (x y z w by default).
+@covers("quat_mul", "quat_conjugate", "quat_normalize")
+def test_quat_algebra(rng, dtype):
+    p, q = random_quats(rng, 300, dtype), random_quats(rng, 300, dtype)
+    close(rb.quat_mul(p, q), ref.quat_mul(f64(p), f64(q)), dtype, scale=2)
+    close(rb.quat_conjugate(p), f64(p) * [-1, -1, -1, 1], dtype, scale=0)
+    s = (p * rng.uniform(1e-3, 1e3, size=(300, 1))).astype(dtype)
+    close(rb.quat_normalize(s), f64(s) / np.linalg.norm(f64(s), axis=1, keepdims=True), dtype, scale=2)
+    assert np.isnan(rb.quat_normalize(np.zeros((1, 4), dtype))).all()  # documented: no direction
+
+
+@covers("quat_rotate", "quat_to_rot3", "rot3_to_quat")
+def test_quat_rotation(rng, dtype):
+    q = random_quats(rng, 300, dtype)
+    p = (rng.normal(size=(300, 3)) * 10).astype(dtype)
+    close(rb.quat_rotate(q, p), SR.from_quat(f64(q)).apply(f64(p)), dtype, scale=4)
+    close(rb.quat_rotate(q[0], p), SR.from_quat(f64(q[0])).apply(f64(p)), dtype, scale=4)
+    close(rb.quat_to_rot3(q * dtype.type(2)), SR.from_quat(f64(q)).as_matrix(), dtype, scale=2)
+    m = rotations(rng, dtype).as_matrix()
+    ours = rb.quat_to_rot3(rb.rot3_to_quat(m.astype(dtype)))
+    close(ours, m, dtype, scale=4)
+    qs = rb.rot3_to_quat(m.astype(dtype))
+    assert (qs[:, 3] >= 0).all()
+    expected = SR.from_matrix(m).as_quat()
+    expected *= np.where(expected[:, 3:] < 0, -1, 1)
+    # At w = 0 (half turns) q and -q both have w >= 0: compare those through the matrix above.
+    far = np.abs(expected[:, 3]) > 1e-3
+    close(qs[far], expected[far], dtype, scale=2)
+
+
+@covers("quat_from_rotvec", "quat_to_rotvec")
+def test_quat_rotvec(rng, dtype):
+    phi = np.concatenate([random_rotvecs(rng, 300, dtype), edge_rotvecs(dtype)])
+    close(rb.quat_from_rotvec(phi), SR.from_rotvec(f64(phi)).as_quat(), dtype)
+    q = random_quats(rng, 300, dtype)
+    close(rb.quat_to_rotvec(q), SR.from_quat(f64(q)).as_rotvec(), dtype, scale=4)
+
+
+@covers("quat_slerp")
+def test_quat_slerp(rng, dtype):
+    q0, q1 = random_quats(rng, 300, np.float64), random_quats(rng, 300, np.float64)
+    t = rng.uniform(0, 1, 300)
+    # The shorter arc: q1 flipped to the hemisphere of q0.
+    q1s = q1 * np.where(np.sum(q0 * q1, axis=1, keepdims=True) < 0, -1, 1)
+    omega = np.arccos(np.clip(np.sum(q0 * q1s, axis=1), -1, 1))[:, None]
+    expected = (np.sin((1 - t[:, None]) * omega) * q0 + np.sin(t[:, None] * omega) * q1s) / np.sin(omega)
+    ours = rb.quat_slerp(q0.astype(dtype), q1.astype(dtype), t.astype(dtype))
+    sign = np.where(np.sum(f64(ours) * expected, axis=1, keepdims=True) < 0, -1, 1)
+    close(f64(ours) * sign, expected, dtype, scale=4)
+    half = rb.quat_slerp(q0.astype(dtype), q1.astype(dtype), 0.5)
+    close(half, rb.quat_slerp(q0.astype(dtype), q1.astype(dtype), np.full(300, 0.5, dtype)), dtype, scale=0)
+
+
+# Euler angles: every compiled sequence, through its scipy name ('XYZ' for "xyz").
+def euler_ops(pattern):
+    return sorted(op["function"] for op in rb.operations() if re.fullmatch(pattern, op["function"]))
+
+
+def euler_angles(rng, axes, n=300):
+    a = rng.uniform(-np.pi + 1e-3, np.pi - 1e-3, size=(n, 3))
+    proper = axes[0] == axes[2]
+    a[:, 1] = rng.uniform(0.05, np.pi - 0.05, n) if proper else rng.uniform(-np.pi / 2 + 0.05, np.pi / 2 - 0.05, n)
+    return a
+
+
+@pytest.mark.parametrize("function", euler_ops(r"euler_[xyz]{3}_to_(rot3|quat)"))
+def test_euler_to(rng, dtype, function):
+    axes, target = re.fullmatch(r"euler_([xyz]{3})_to_(rot3|quat)", function).groups()
+    a = euler_angles(rng, axes)
+    out = getattr(rb, function)(a.astype(dtype))
+    expected = SR.from_euler(axes.upper(), a)
+    if target == "rot3":
+        close(out, expected.as_matrix(), dtype, scale=2)
+    else:
+        e = expected.as_quat()
+        sign = np.where(np.sum(f64(out) * e, axis=1, keepdims=True) < 0, -1, 1)
+        close(f64(out) * sign, e, dtype, scale=2)
+
+
+@pytest.mark.parametrize("function", euler_ops(r"(rot3|quat)_to_euler_[xyz]{3}"))
+def test_euler_from(rng, dtype, function):
+    source, axes = re.fullmatch(r"(rot3|quat)_to_euler_([xyz]{3})", function).groups()
+    r = SR.from_euler(axes.upper(), euler_angles(rng, axes))
+    x = (r.as_matrix() if source == "rot3" else r.as_quat()).astype(dtype)
+    close(getattr(rb, function)(x), r.as_euler(axes.upper()), dtype, scale=40)
+
+
+# SE(3).
+@covers("se3_exp", "se3_log")
+def test_se3_exp_log(rng, dtype):
+    xi = np.concatenate([rng.normal(size=(40, 3)) * 5, random_rotvecs(rng, 40, np.float64)], axis=1)
+    xi[:3, 3:] = 0  # pure translations
+    g = rb.se3_exp(xi.astype(dtype))
+    close(g, ref.se3_exp(f64(xi.astype(dtype))), dtype, scale=8)
+    close(rb.se3_log(g), ref.se3_log(f64(g)), dtype, scale=40)
+
+
+@covers("se3_compose", "se3_inverse", "se3_relative", "se3_transform_points")
+def test_se3_products(rng, dtype):
+    a, b = ref.random_poses(rng, 200, dtype), ref.random_poses(rng, 200, dtype)
+    close(rb.se3_compose(a, b), f64(a) @ f64(b), dtype, scale=8)
+    close(rb.se3_inverse(a), np.linalg.inv(f64(a)), dtype, scale=8)
+    close(rb.se3_relative(a, b), np.linalg.inv(f64(a)) @ f64(b), dtype, scale=16)
+    # (N, 3, 4) poses: the same planes.
+    close(rb.se3_compose(a[:, :3], b[:, :3]), rb.se3_compose(a, b), dtype, scale=0)
+    p = (rng.normal(size=(200, 3)) * 10).astype(dtype)
+    Rm, t = ref.split(f64(a))
+    close(rb.se3_transform_points(a, p), ref.mv(Rm, f64(p)) + t, dtype, scale=4)
+    close(rb.se3_transform_points(a[0], p), f64(p) @ Rm[0].T + t[0], dtype, scale=4)
+    close(rb.se3_transform_points(a[0, :3], p), f64(p) @ Rm[0].T + t[0], dtype, scale=4)
+
+
+@covers("se3_interpolate")
+def test_se3_interpolate(rng, dtype):
+    a, b = ref.random_poses(rng, 50, np.float64, 2), ref.random_poses(rng, 50, np.float64, 2)
+    t = rng.uniform(-0.5, 1.5, 50)
+    rel = ref.se3_log(np.linalg.inv(a) @ b)
+    expected = a @ ref.se3_exp(rel * t[:, None])
+    close(rb.se3_interpolate(a.astype(dtype), b.astype(dtype), t.astype(dtype)), expected, dtype, scale=40)
+    one = rb.se3_interpolate(a.astype(dtype), b.astype(dtype), 0.25)
+    close(one, rb.se3_interpolate(a.astype(dtype), b.astype(dtype), np.full(50, 0.25, dtype)), dtype, scale=0)
+
+
+@covers("se3_adjoint", "se3_adjoint_apply", "se3_adjoint_inverse_apply", "se3_coadjoint_apply")
+def test_adjoints(rng, dtype):
+    g = ref.random_poses(rng, 100, dtype)
+    xi = rng.normal(size=(100, 6)).astype(dtype)
+    A = ref.adjoint(g)
+    close(rb.se3_adjoint(g), A, dtype, scale=8)
+    close(rb.se3_adjoint_apply(g, xi), ref.mv(A, f64(xi)), dtype, scale=16)
+    close(rb.se3_adjoint_inverse_apply(g, xi), ref.mv(np.linalg.inv(A), f64(xi)), dtype, scale=16)
+    close(rb.se3_coadjoint_apply(g, xi), ref.mv(np.swapaxes(A, 1, 2), f64(xi)), dtype, scale=16)
+
+
+@covers("pose_from_translation_quat", "pose_to_translation_quat")
+def test_pose_translation_quat(rng, dtype):
+    t = (rng.normal(size=(100, 3)) * 10).astype(dtype)
+    q = random_quats(rng, 100, dtype)
+    g = rb.pose_from_translation_quat(t, q)
+    close(g, ref.pose(ref.quat_matrix(f64(q)), f64(t)), dtype, scale=2)
+    t2, q2 = rb.pose_to_translation_quat(g)
+    close(t2, t, dtype, scale=0)
+    close(f64(q2) * np.where(f64(q2)[:, 3:] * f64(q)[:, 3:] < 0, -1, 1), q, dtype, scale=4)
+    assert (q2[:, 3] >= 0).all()
+    gs = rb.pose_from_translation_quat(t, np.ascontiguousarray(q[:, [3, 0, 1, 2]]), scalar_first=True)
+    close(gs, g, dtype, scale=0)
+
+
+# Translation + quaternion poses: (N, 7) rows tx ty tz qx qy qz qw.
+def tq_rows(rng, n, dtype):
+    return np.concatenate([rng.normal(size=(n, 3)) * 10, random_quats(rng, n, np.float64)], axis=1).astype(dtype)
+
+
+def tq_pose(tq):
+    return ref.pose(ref.quat_matrix(f64(tq[:, 3:])), f64(tq[:, :3]))
+
+
+@covers("tq_compose", "tq_inverse", "tq_relative", "tq_transform_points")
+def test_tq(rng, dtype):
+    a, b = tq_rows(rng, 100, dtype), tq_rows(rng, 100, dtype)
+    close(tq_pose(rb.tq_compose(a, b)), tq_pose(a) @ tq_pose(b), dtype, scale=8)
+    close(tq_pose(rb.tq_inverse(a)), np.linalg.inv(tq_pose(a)), dtype, scale=8)
+    close(tq_pose(rb.tq_relative(a, b)), np.linalg.inv(tq_pose(a)) @ tq_pose(b), dtype, scale=16)
+    p = (rng.normal(size=(100, 3)) * 10).astype(dtype)
+    g = tq_pose(a)
+    close(rb.tq_transform_points(a, p), ref.mv(g[:, :3, :3], f64(p)) + g[:, :3, 3], dtype, scale=8)
+    sf = np.ascontiguousarray(a[:, [0, 1, 2, 6, 3, 4, 5]])
+    close(rb.tq_compose(sf, sf, scalar_first=True)[:, [0, 1, 2, 4, 5, 6, 3]], rb.tq_compose(a, a), dtype, scale=0)
+
+
+# Screws, wrenches, velocities.
+def twists(rng, n, dtype):
+    xi = rng.normal(size=(n, 6))
+    return xi.astype(dtype)
+
+
+@covers("twist_to_screw", "screw_to_twist", "screw_to_pose")
+def test_screws_of_twists(rng, dtype):
+    xi = f64(twists(rng, 100, dtype))
+    v, w = xi[:, :3], xi[:, 3:]
+    n2 = np.sum(w * w, axis=1, keepdims=True)
+    expected = np.concatenate([np.sum(w * v, axis=1, keepdims=True) / n2, np.cross(w, v) / n2, w / np.sqrt(n2),
+                               np.sqrt(n2)], axis=1)
+    s = rb.twist_to_screw(xi.astype(dtype))
+    close(s, expected, dtype, scale=16)
+    h, q, u, M = expected[:, :1], expected[:, 1:4], expected[:, 4:7], expected[:, 7:]
+    close(rb.screw_to_twist(expected.astype(dtype)), M * np.concatenate([-np.cross(u, q) + h * u, u], axis=1), dtype,
+          scale=16)
+    close(rb.screw_to_pose(expected.astype(dtype)), ref.se3_exp(xi), dtype, scale=40)
+    # Pure translation: h = +inf, documented.
+    pure = np.array([[1.0, 2.0, 2.0, 0, 0, 0]], dtype)
+    sp = rb.twist_to_screw(pure)
+    assert sp[0, 0] == np.inf and np.allclose(f64(sp[0, 4:7]), [1 / 3, 2 / 3, 2 / 3]) and sp[0, 7] == 3
+
+
+@covers("wrench_to_screw", "screw_to_wrench")
+def test_screws_of_wrenches(rng, dtype):
+    F = f64(twists(rng, 100, dtype))
+    f, tau = F[:, :3], F[:, 3:]
+    n2 = np.sum(f * f, axis=1, keepdims=True)
+    expected = np.concatenate([np.sum(f * tau, axis=1, keepdims=True) / n2, np.cross(f, tau) / n2, f / np.sqrt(n2),
+                               np.sqrt(n2)], axis=1)
+    close(rb.wrench_to_screw(F.astype(dtype)), expected, dtype, scale=16)
+    close(rb.screw_to_wrench(rb.wrench_to_screw(F.astype(dtype))), F, dtype, scale=16)
+
+
+@covers("reciprocal_product", "are_reciprocal")
+def test_reciprocity(rng, dtype):
+    V, F = twists(rng, 100, dtype), twists(rng, 100, dtype)
+    work = np.sum(f64(V[:, :3]) * f64(F[:, :3]) + f64(V[:, 3:]) * f64(F[:, 3:]), axis=1)
+    close(rb.reciprocal_product(V, F), work, dtype, scale=8)
+    # F orthogonal to V in the pairing: the torque part made to cancel the work exactly.
+    F2 = f64(F).copy()
+    F2[:, 3:] -= (work[:, None] / np.sum(f64(V[:, 3:]) ** 2, axis=1, keepdims=True)) * f64(V[:, 3:])
+    r = rb.are_reciprocal(V, F2.astype(dtype), 1e-4)
+    assert r.shape == (100,) and (r == 1).all()
+    assert (rb.are_reciprocal(V, F, 1e-4)[np.abs(work) > 1e-2] == 0).all()
+
+
+@covers("body_to_spatial_velocity", "spatial_to_body_velocity", "spatial_velocity_compose", "body_velocity_compose")
+def test_velocities(rng, dtype):
+    g = ref.random_poses(rng, 100, dtype)
+    V1, V2 = twists(rng, 100, dtype), twists(rng, 100, dtype)
+    A = ref.adjoint(g)
+    close(rb.body_to_spatial_velocity(g, V1), ref.mv(A, f64(V1)), dtype, scale=16)
+    close(rb.spatial_to_body_velocity(g, V1), ref.mv(np.linalg.inv(A), f64(V1)), dtype, scale=16)
+    close(rb.spatial_velocity_compose(g, V1, V2), f64(V1) + ref.mv(A, f64(V2)), dtype, scale=16)
+    close(rb.body_velocity_compose(g, V1, V2), ref.mv(np.linalg.inv(A), f64(V1)) + f64(V2), dtype, scale=16)
+
+
+def test_stream_velocities(rng, dtype):
+    g = ref.random_poses(rng, 30, np.float64, 1)
+    t = np.cumsum(rng.uniform(0.1, 1, 30))
+    dt = np.diff(t)[:, None]
+    body = ref.se3_log(np.linalg.inv(g[:-1]) @ g[1:]) / dt
+    spatial = ref.se3_log(g[1:] @ np.linalg.inv(g[:-1])) / dt
+    close(rb.stream_body_velocity(g.astype(dtype), t.astype(dtype)), body, dtype, scale=400)
+    close(rb.stream_spatial_velocity(g.astype(dtype), t.astype(dtype)), spatial, dtype, scale=400)
+    t[5] = t[4]
+    with pytest.raises(ValueError, match="'t' is not increasing at index 4"):
+        rb.stream_body_velocity(g, t)
+
+
+def test_chains(rng, dtype):
+    # A planar two-link arm (links 1 and 0.5 along x) and a prismatic joint along z.
+    joints = [rb.revolute_joint([0, 0, 1], [0, 0, 0]), rb.revolute_joint([0, 0, 1], [1, 0, 0]),
+              rb.prismatic_joint([0, 0, 1])]
+    home = [1, 0, 0, 0, 1, 0, 0, 0, 1, 1.5, 0, 0]
+    c = rb.Chain(joints, home)
+    assert len(c) == 3
+    theta = rng.uniform(-2, 2, size=(50, 3))
+    xis = np.array([j[1] for j in joints])
+    g0 = ref.pose(np.eye(3)[None], np.array([[1.5, 0, 0]]))[0]
+    expected = np.array([ref.se3_exp(xis[0:1] * th[0])[0] @ ref.se3_exp(xis[1:2] * th[1])[0] @
+                         ref.se3_exp(xis[2:3] * th[2])[0] @ g0 for th in theta])
+    close(rb.chain_forward_kinematics(c, theta.astype(dtype)), expected, dtype, scale=8)
+    Js = rb.chain_spatial_jacobian(c, theta.astype(dtype))
+    assert Js.shape == (50, 6, 3)
+    close(Js[:, :, 0], np.repeat(xis[:1], 50, axis=0), dtype, scale=4)
+    prefix = np.array([ref.se3_exp(xis[0:1] * th[0])[0] for th in theta])
+    close(Js[:, :, 1], ref.mv(ref.adjoint(prefix), np.repeat(xis[1:2], 50, axis=0)), dtype, scale=8)
+    Jb = rb.chain_body_jacobian(c, theta.astype(dtype))
+    close(Jb, np.linalg.inv(ref.adjoint(f64(expected))) @ f64(Js), dtype, scale=16)
+    with pytest.raises(ValueError, match="joint"):
+        rb.Chain([("revolute", [0, 0, 0, 0, 0, 2])], home)
