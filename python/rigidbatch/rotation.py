@@ -75,10 +75,13 @@ class Rotation:
     @property
     def _q(self):
         if self._quat is None:
-            q = np.empty((len(self._rotvec), 4), self._rotvec.dtype)
-            _run("quat_from_rotvec", [self._rotvec], [(q, XYZW_PLANES)])
-            self._quat = q
+            self._quat = self._quat_from_rotvec()
         return self._quat
+
+    def _quat_from_rotvec(self):
+        q = np.empty((len(self._rotvec), 4), self._rotvec.dtype)
+        _run("quat_from_rotvec", [self._rotvec], [(q, XYZW_PLANES)])
+        return q
 
     def _result(self, a):
         return a[0] if self._single else a
@@ -105,6 +108,8 @@ class Rotation:
             raise ValueError(f"rigidbatch.Rotation: expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
         q = np.empty((m.shape[0], 4), m.dtype)
         _run("rot3_to_quat", [m], [(q, XYZW_PLANES)])
+        # Normalised in place: a matrix that is not quite orthonormal (float32 data, products of
+        # many) gives a quaternion that is not quite unit.
         _run("quat_normalize", [(q, XYZW_PLANES)], [(q, XYZW_PLANES)])
         return cls._of(q, single)
 
@@ -160,6 +165,8 @@ class Rotation:
 
     # Conversion.
     def as_quat(self, scalar_first=False):
+        if self._quat is None and not scalar_first:
+            return self._result(self._quat_from_rotvec())
         q = np.ascontiguousarray(self._q[:, [3, 0, 1, 2]]) if scalar_first else self._q.copy()
         return self._result(q)
 
@@ -226,8 +233,12 @@ class Rotation:
         if v2.dtype != q.dtype:
             v2, q = v2.astype(np.float64), q.astype(np.float64)
         if len(q) == 1:
+            # One rotation for every vector: its matrix as the uniform of so3_apply_one, which
+            # moves interleaved xyz without staging (faster than quat_rotate_one).
+            m = np.empty((1, 3, 3), q.dtype)
+            _run("quat_to_rot3", [(q, XYZW_PLANES)], [m])
             out = np.empty(v2.shape, v2.dtype)
-            _run("quat_rotate_one", [(q[0], XYZW_PLANES), v2], [out])
+            _run("so3_apply_one", [m[0], v2], [out])
         else:
             if len(v2) == 1:
                 v2 = np.repeat(v2, len(q), axis=0)

@@ -55,6 +55,15 @@ def test_non_contiguous_views_are_read_in_place(rng, dtype):
     close(rb.so3_exp(f), rb.so3_exp(np.ascontiguousarray(f)), dtype, scale=0)
 
 
+def test_reversed_components_are_read_in_place(rng, dtype):
+    # Columns in reverse (a negative component stride) are plane pointers in reverse order.
+    phi = random_rotvecs(rng, 40, dtype)
+    close(rb.so3_exp(phi[:, ::-1]), rb.so3_exp(np.ascontiguousarray(phi[:, ::-1])), dtype, scale=0)
+    out = np.empty((40, 3), dtype)
+    rb.so3_log(rb.so3_exp(phi), out=out[:, ::-1])
+    close(out[:, ::-1], rb.so3_log(rb.so3_exp(phi)), dtype, scale=0)
+
+
 def test_reversed_rows_are_copied_and_give_the_same_result(rng, dtype):
     phi = random_rotvecs(rng, 50, dtype)
     close(rb.so3_exp(phi[::-1]), rb.so3_exp(phi)[::-1], dtype, scale=0)
