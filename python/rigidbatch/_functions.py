@@ -6,8 +6,6 @@ shapes (a single (3, 3) R is the uniform of so3_apply_one). New rows of kernels/
 here without any change to this package.
 """
 
-import inspect
-
 import numpy as np
 
 from . import _rigidbatch
@@ -24,9 +22,9 @@ def _unique(items):
     return list(dict.fromkeys(items))
 
 
-def _accepted(kind, role, scalar_first):
+def _accepted(kind, role, scalar_first, planes=None):
     prefix = () if role == "uniform" else ("N",)
-    return " or ".join(_shape_text(prefix + shape) for shape, _ in layouts(kind, scalar_first))
+    return " or ".join(_shape_text(prefix + shape) for shape, _ in layouts(kind, scalar_first, planes))
 
 
 def as_array(x, dtype):
@@ -49,9 +47,9 @@ def _row_stride_usable(a):
     return a.ndim == 0 or a.shape[0] <= 1 or (a.strides[0] > 0 and a.strides[0] % a.itemsize == 0)
 
 
-def _match(a, kind, role, scalar_first):
+def _match(a, kind, planes, role, scalar_first):
     """The (array, plane map) item for argument array `a`, or None if its shape does not fit."""
-    for shape, plane_map in layouts(kind, scalar_first):
+    for shape, plane_map in layouts(kind, scalar_first, planes):
         if role == "uniform":
             if a.shape == shape:
                 return (a, plane_map)
@@ -76,22 +74,22 @@ def _out_items(name, out_args, out, n, dtype, scalar_first):
         raise TypeError(f"{name}: out must hold {len(out_args)} arrays "
                         f"({', '.join(a[0] for a in out_args)}), got {len(given)}")
     items = []
-    for (arg, kind, _, _), g in zip(out_args, given):
+    for (arg, kind, planes, _), g in zip(out_args, given):
         if g is None:
-            shape, plane_map = layouts(kind, scalar_first)[0]
+            shape, plane_map = layouts(kind, scalar_first, planes)[0]
             g = np.empty((n,) + shape, dtype=dtype)
             items.append((g, plane_map))
             continue
         if not isinstance(g, np.ndarray):
             raise TypeError(f"{name}: out '{arg}' must be a numpy array, not {type(g).__name__}")
         item = None
-        for shape, plane_map in layouts(kind, scalar_first):
+        for shape, plane_map in layouts(kind, scalar_first, planes):
             if g.ndim == len(shape) + 1 and g.shape[1:] == shape:
                 item = (g, plane_map)
                 break
         if item is None:
             raise ValueError(f"{name}: out '{arg}' ({kind}) must have shape "
-                             f"{_accepted(kind, 'out', scalar_first)}, got {_shape_text(g.shape)}")
+                             f"{_accepted(kind, 'out', scalar_first, planes)}, got {_shape_text(g.shape)}")
         items.append(item)
     return items
 
@@ -113,8 +111,8 @@ def call(name, ops, values, out=None, scalar_first=False):
     for op in ops:
         args = [a for a in op["arguments"] if a[3] != "out"]
         items = []
-        for (arg, kind, _, role), a in zip(args, arrays):
-            item = _match(a, kind, role, scalar_first)
+        for (arg, kind, planes, role), a in zip(args, arrays):
+            item = _match(a, kind, planes, role, scalar_first)
             if item is None:
                 if first_failure is None:
                     first_failure = (arg, kind, a)
@@ -125,8 +123,8 @@ def call(name, ops, values, out=None, scalar_first=False):
     else:
         arg, kind, a = first_failure
         shapes = " or ".join(_unique(
-            _accepted(k, r, scalar_first)
-            for op in ops for (n, k, _, r) in op["arguments"] if n == arg))
+            _accepted(k, r, scalar_first, p)
+            for op in ops for (n, k, p, r) in op["arguments"] if n == arg))
         raise ValueError(f"{name}: '{arg}' ({kind}) must have shape {shapes}, got {_shape_text(a.shape)}")
     out_args = [a for a in op["arguments"] if a[3] == "out"]
     batch = [it[0] for it, (_, _, _, role) in zip(items, args) if role != "uniform"]
@@ -146,13 +144,14 @@ def _docstring(function, ops):
     for arg, kind, planes, role in op["arguments"]:
         if role == "out":
             continue
-        shapes = " or ".join(_unique(_accepted(k, r, False) for o in ops for (n, k, _, r) in o["arguments"] if n == arg))
+        shapes = " or ".join(_unique(_accepted(k, r, False, p)
+                                     for o in ops for (n, k, p, r) in o["arguments"] if n == arg))
         lines.append(f"  {arg}: {kind}, {shapes}: {describe(kind)}")
         quats = quats or has_scalar_order(kind)
     lines.append("Returns:")
     for arg, kind, planes, role in op["arguments"]:
         if role == "out":
-            lines.append(f"  {arg}: {kind}, {_accepted(kind, 'out', False)}: {describe(kind)}")
+            lines.append(f"  {arg}: {kind}, {_accepted(kind, 'out', False, planes)}: {describe(kind)}")
             quats = quats or has_scalar_order(kind)
     lines += [
         "",
@@ -170,25 +169,19 @@ def make_function(function, ops):
     """The Python function `function` running `ops` (the operations of that C++ name)."""
     params = [a[0] for a in ops[0]["arguments"] if a[3] != "out"]
     quats = any(has_scalar_order(a[1]) for o in ops for a in o["arguments"])
-    sig_params = [inspect.Parameter(p, inspect.Parameter.POSITIONAL_OR_KEYWORD) for p in params]
-    sig_params.append(inspect.Parameter("out", inspect.Parameter.KEYWORD_ONLY, default=None))
-    if quats:
-        sig_params.append(inspect.Parameter("scalar_first", inspect.Parameter.KEYWORD_ONLY, default=False))
-    signature = inspect.Signature(sig_params)
-    name = f"rigidbatch.{function}"
-
-    def wrapper(*args, **kwargs):
-        try:
-            bound = signature.bind(*args, **kwargs)
-        except TypeError as e:
-            raise TypeError(f"{name}: {e}") from None
-        bound.apply_defaults()
-        values = [bound.arguments[p] for p in params]
-        return call(name, ops, values, bound.arguments["out"], bound.arguments.get("scalar_first", False))
-
-    wrapper.__name__ = wrapper.__qualname__ = function
-    wrapper.__signature__ = signature
+    # Written as source so that Python binds the arguments itself (inspect.Signature.bind cost
+    # more than the compiled call on small batches) and the signature is a real one. The names
+    # are C++ identifiers from the operation rows.
+    names = ", ".join(params)
+    keywords = "out=None, scalar_first=False" if quats else "out=None"
+    order = "scalar_first" if quats else "False"
+    source = (f"def {function}({names}, *, {keywords}):\n"
+              f"    return _call(_name, _ops, [{names}], out, {order})\n")
+    namespace = {"_call": call, "_name": f"rigidbatch.{function}", "_ops": ops}
+    exec(source, namespace)  # noqa: S102 - source built from identifiers only
+    wrapper = namespace[function]
     wrapper.__doc__ = _docstring(function, ops)
+    wrapper.__module__ = "rigidbatch"
     return wrapper
 
 

@@ -48,8 +48,9 @@ DESCRIPTIONS = {
 }
 
 
-def layouts(kind, scalar_first=False):
-    """The accepted (trailing shape, plane map) pairs of `kind`; the first is the shape of new arrays."""
+def layouts(kind, scalar_first=False, planes=None):
+    """The accepted (trailing shape, plane map) pairs of `kind`; the first is the shape of new arrays.
+    A kind this file does not know yet (a new row of kinds.def) is a flat (planes,) row."""
     if kind in _FIXED:
         return _FIXED[kind]
     if kind == "quat":
@@ -65,6 +66,8 @@ def layouts(kind, scalar_first=False):
             # Column j (a twist) in planes 6 j .. 6 j + 5: entry (i, j) of a (6, n) array.
             return [((6, n), tuple(i * n + j for j in range(n) for i in range(6)))]
         return [((15 * n + 12,), None)]
+    if planes is not None:
+        return [((planes,) if planes > 1 else (), None)]
     raise ValueError(f"rigidbatch: no numpy layout for the kind '{kind}'")
 
 

@@ -127,7 +127,7 @@ def test_shape_errors_name_the_argument(rng):
         out = np.empty((5, 3, 3))
         out.setflags(write=False)
         rb.so3_exp(phi, out=out)
-    with pytest.raises(TypeError, match="missing a required argument"):
+    with pytest.raises(TypeError, match="missing 1 required positional argument: 'p'"):
         rb.so3_apply(phi)
 
 
@@ -208,3 +208,13 @@ def test_run_by_entry_name(rng, dtype):
     assert np.array_equal(rb.run("copy3", p), p)
     with pytest.raises(ValueError, match="unknown operation"):
         rb.run("no_such_op", p)
+
+
+def test_new_operations_and_kinds_need_no_binding_change():
+    # An operation of a kind the package has no layout for is a flat (N, planes) row.
+    fake = {"entry": "widget_norm", "function": "widget_norm", "family": "widget",
+            "arguments": [("w", "widget", 5, "in"), ("n", "scalar", 1, "out")]}
+    f = rb._functions.make_function("widget_norm", [fake])
+    assert "w: widget, (N, 5)" in f.__doc__ and "n: scalar, (N,)" in f.__doc__
+    with pytest.raises(ValueError, match="unknown operation 'widget_norm'"):
+        f(np.zeros((3, 5)))

@@ -195,3 +195,14 @@ def test_extrinsic_reversal_costs_no_copy(rng):
     close(RR.from_euler("zyx", a[:, ::-1]).as_matrix(), RR.from_euler("XYZ", a).as_matrix(), np.float64, scale=0)
     close(RR.from_euler("XYZ", a).as_euler("zyx"), RR.from_euler("XYZ", a).as_euler("XYZ")[:, ::-1], np.float64,
           scale=0)
+
+
+def test_euler_sequences_come_from_the_operation_list(monkeypatch):
+    from rigidbatch import _rigidbatch
+
+    real = _rigidbatch.operations()
+    extra = [{"entry": e, "function": e, "family": "quat", "arguments": []}
+             for e in ("euler_zxz_to_quat", "quat_to_euler_zxz")]
+    monkeypatch.setattr(_rigidbatch, "operations", lambda: real + extra)
+    assert {"ZXZ", "zxz"} <= set(rb.euler_sequences())
+    assert rb._euler.operation("zxz", "to_quat", "ZXZ") == "euler_zxz_to_quat"
