@@ -100,6 +100,13 @@ def main(argv=None):
         to = median_ms(lambda: fn(*f_args, out=buffer), args.repeats)
         print(f"| {name} | {ts:.1f} | {tr:.2f} | {ts / tr:.1f} | `{fname}` | {tf:.2f} | {ts / tf:.1f} | {to:.2f} | "
               f"{ts / to:.1f} |")
+    # What the layouts cost: the same kernels on Fortran-ordered arrays, whose columns are the
+    # library's contiguous planes, against the C-ordered (N, 3) and (N, 3, 3) arrays above.
+    soa_in, soa_out = np.asfortranarray(rotvec), np.empty((n, 3, 3), order="F")
+    c_out = np.empty((n, 3, 3))
+    t_soa = median_ms(lambda: rb.so3_exp(soa_in, out=soa_out), args.repeats)
+    t_aos = median_ms(lambda: rb.so3_exp(rotvec, out=c_out), args.repeats)
+    print(f"\nso3_exp with out=: {t_aos:.2f} ms on C-ordered arrays, {t_soa:.2f} ms on Fortran-ordered ones (SoA planes)")
     return 0
 
 
