@@ -16,6 +16,7 @@
 #include "rigidbatch/se3.hpp"
 #include "rigidbatch/so3.hpp"
 #include "rigidbatch/soa.hpp"
+#include "rigidbatch/tangent.hpp"
 #include "rigidbatch/tq.hpp"
 #include "rigidbatch/tuning.hpp"
 #include "rigidbatch/velocity.hpp"

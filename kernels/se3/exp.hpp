@@ -23,6 +23,20 @@ RB_KERNEL void se3_jacobian_apply(const B* phi, const B& a, const B& c, const B*
   RB_UNROLL for (int k = 0; k < 3; ++k) q[k] = fma(c, u[k], fma(a, w[k], x[k]));
 }
 
+// d = (1 - (theta/2) cot(theta/2))/theta^2, the coefficient of hat(phi)^2 in J^{-1} = I - hat(phi)/2 +
+// d hat(phi)^2. From the half-angle values, (theta/2) cot(theta/2) = cos(theta/2) / (2 sin(theta/2)/theta),
+// finite up to theta = pi (and below 2 pi, where sin(theta/2) vanishes).
+template <class B>
+RB_KERNEL B se3_inverse_jacobian_d(const rodrigues_coefficients<B>& k) {
+  using T = typename B::value_type;
+  const auto small = k.theta2 < B(se3_series_theta2<T>);
+  const B t2 = k.theta2;
+  const B series = fma(fma(fma(B(T(1) / T(1209600)), t2, B(T(1) / T(30240))), t2, B(T(1) / T(720))), t2,
+                       B(T(1) / T(12)));
+  const B half_cot = k.c / (B(2) * k.s_over_t);
+  return select(small, series, (B(1) - half_cot) / select(small, B(1), t2));
+}
+
 // g = exp(xi theta): R = I + a hat(phi) + b hat(phi)^2, p = J rho with J = I + b hat(phi) +
 // c hat(phi)^2 and c = (theta - sin theta)/theta^3 = (1 - a)/theta^2. Any finite phi (theta is not
 // limited to pi). A non-finite input makes all 12 outputs non-finite.
@@ -44,23 +58,15 @@ RB_KERNEL void se3_exp(const B* xi, B* g) {
 }
 
 // xi theta = log(g) with theta in [0, pi]: phi = so3_log(R), rho = J^{-1} p with
-// J^{-1} = I - hat(phi)/2 + d hat(phi)^2, d = (1 - (theta/2) cot(theta/2))/theta^2. From the
-// half-angle values, (theta/2) cot(theta/2) = cos(theta/2) / (2 sin(theta/2)/theta), finite up to
-// theta = pi. A non-finite input makes all 6 outputs non-finite.
+// J^{-1} = I - hat(phi)/2 + d hat(phi)^2 (d: se3_inverse_jacobian_d). A non-finite input makes all
+// 6 outputs non-finite.
 template <class B>
 RB_KERNEL void se3_log(const B* g, B* xi) {
   B* rho = xi;
   B* phi = xi + 3;
   so3_log(g, phi);
   const auto k = rodrigues(phi[0], phi[1], phi[2]);
-  using T = typename B::value_type;
-  const auto small = k.theta2 < B(se3_series_theta2<T>);
-  const B t2 = k.theta2;
-  const B series = fma(fma(fma(B(T(1) / T(1209600)), t2, B(T(1) / T(30240))), t2, B(T(1) / T(720))), t2,
-                       B(T(1) / T(12)));
-  const B half_cot = k.c / (B(2) * k.s_over_t);
-  const B d = select(small, series, (B(1) - half_cot) / select(small, B(1), t2));
-  se3_jacobian_apply(phi, B(-0.5), d, g + 9, rho);
+  se3_jacobian_apply(phi, B(-0.5), se3_inverse_jacobian_d(k), g + 9, rho);
   const B poison = nonfinite_poison(g, 12);
   RB_UNROLL for (int i = 0; i < 6; ++i) xi[i] += poison;
 }

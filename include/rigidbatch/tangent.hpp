@@ -1,0 +1,43 @@
+#pragma once
+// Batched tangent-space calculus of SO(3) and SE(3): Jacobians, plus and minus, and the residuals
+// of pose-graph factors with their Jacobians, for state estimators and optimisers.
+//
+// Conventions: the right-perturbation calculus of J. Sola, J. Deray, D. Atchuthan, "A micro Lie
+// theory for state estimation in robotics" (arXiv:1812.01537), as manif implements it:
+//   X (+) tau = X exp(tau),   Y (-) X = log(X^{-1} Y),
+// and the Jacobian of f at X is the matrix J with f(X (+) tau) (-) f(X) ~ J tau for small tau.
+// Tangent vectors of SO(3) are rotation vectors phi (vec3); those of SE(3) are twists in this
+// library's order (v, w) (rho first, then phi: se3_exp's coordinates). Jacobians are stored
+// row-major as planes, entry (i, j) in plane n i + j: mat3 (9 planes) for SO(3), mat6 (36) for
+// SE(3).
+//
+// All functions throw rigidbatch::error, before writing anything, when views differ in size, a
+// plane is null while the size is not 0, or outputs overlap each other or partly overlap an input.
+// NaN or Inf in an element makes every output of that element non-finite, and no other element's.
+// Measured max errors against the long-double reference: the README's accuracy table.
+#include "rigidbatch/soa.hpp"
+
+#pragma GCC visibility push(default)
+namespace rigidbatch {
+
+// ---- SO(3) Jacobians at a rotation vector phi, t = |phi| -----------------------------------------
+//   Jr(phi) = I - b hat(phi) + c hat(phi)^2,      Jl(phi) = I + b hat(phi) + c hat(phi)^2 = Jr(-phi),
+//   Jr^{-1}(phi) = I + hat(phi)/2 + d hat(phi)^2, Jl^{-1}(phi) = I - hat(phi)/2 + d hat(phi)^2,
+// with b = (1 - cos t)/t^2, c = (t - sin t)/t^3, d = (1 - (t/2) cot(t/2))/t^2.
+// exp(phi + delta) ~ exp(phi) exp(Jr(phi) delta) ~ exp(Jl(phi) delta) exp(phi); Jl(phi) is the J of
+// se3_exp's p = J rho. c comes from its Taylor series below t^2 = 1 and d below t^2 = 0.01,
+// selected lane by lane (both branches agree to the type's rounding at the switch); b needs none.
+// Jr and Jl are defined for every finite phi. The inverses are finite for t < 2 pi (d has a pole
+// at t = 2 pi); their domain is t in [0, pi], where every rotation has its logarithm, and they are
+// accurate there up to t = pi included.
+void so3_right_jacobian(const_vec3_view<float> phi, mat3_view<float> J);
+void so3_right_jacobian(const_vec3_view<double> phi, mat3_view<double> J);
+void so3_left_jacobian(const_vec3_view<float> phi, mat3_view<float> J);
+void so3_left_jacobian(const_vec3_view<double> phi, mat3_view<double> J);
+void so3_right_jacobian_inv(const_vec3_view<float> phi, mat3_view<float> J);
+void so3_right_jacobian_inv(const_vec3_view<double> phi, mat3_view<double> J);
+void so3_left_jacobian_inv(const_vec3_view<float> phi, mat3_view<float> J);
+void so3_left_jacobian_inv(const_vec3_view<double> phi, mat3_view<double> J);
+
+}  // namespace rigidbatch
+#pragma GCC visibility pop

@@ -1,0 +1,18 @@
+#pragma once
+// The tangent-space operations as the driver sees them: rotation vectors 3 planes, 3x3 Jacobians
+// 9 (row-major).
+#include "driver/op_shape.hpp"
+#include "tangent/so3_jacobians.hpp"
+
+namespace rigidbatch::detail {
+
+template <so3_jacobian_kind Kind>
+struct so3_jacobian_op : op_shape<3, 9> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { so3_jacobian<Kind>(in, out); }
+};
+using so3_right_jacobian_op = so3_jacobian_op<so3_jacobian_kind::right>;
+using so3_left_jacobian_op = so3_jacobian_op<so3_jacobian_kind::left>;
+using so3_right_jacobian_inv_op = so3_jacobian_op<so3_jacobian_kind::right_inverse>;
+using so3_left_jacobian_inv_op = so3_jacobian_op<so3_jacobian_kind::left_inverse>;
+
+}  // namespace rigidbatch::detail
