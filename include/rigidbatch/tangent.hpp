@@ -39,5 +39,23 @@ void so3_right_jacobian_inv(const_vec3_view<double> phi, mat3_view<double> J);
 void so3_left_jacobian_inv(const_vec3_view<float> phi, mat3_view<float> J);
 void so3_left_jacobian_inv(const_vec3_view<double> phi, mat3_view<double> J);
 
+// ---- SE(3) Jacobians at twist coordinates xi = (rho, phi), 6x6 in (v, w) order ----------------------
+//   Jl(xi) = [[Jl(phi), Q(rho, phi)], [0, Jl(phi)]],   Jr(xi) = Jl(-xi) = [[Jr(phi), Q(-rho, -phi)], [0, Jr(phi)]],
+//   J^{-1} = [[A^{-1}, -A^{-1} Q A^{-1}], [0, A^{-1}]] for either (A its SO(3) block),
+// with Barfoot's Q(rho, phi) = P/2 + c (WP + PW + WPW) + c2 (WWP + PWW - 3WPW) + c3 (WPWW + WWPW),
+// P = hat(rho), W = hat(phi), c2 = (t^2 + 2 cos t - 2)/(2 t^4), c3 = (2t - 3 sin t + t cos t)/(2 t^5),
+// evaluated in a closed form without matrix products; c, c2 and c3 from their series below t^2 = 1.
+// exp(xi + delta) ~ exp(xi) exp(Jr(xi) delta) ~ exp(Jl(xi) delta) exp(xi), and Jl(xi) = Ad_{exp(xi)} Jr(xi).
+// Same domains as the SO(3) Jacobians (any finite xi; the inverses for t < 2 pi, meant for t <= pi).
+// The upper-right block grows like |rho|: its error is relative to max(1, |rho|, its own size).
+void se3_right_jacobian(const_twist_view<float> xi, mat6_view<float> J);
+void se3_right_jacobian(const_twist_view<double> xi, mat6_view<double> J);
+void se3_left_jacobian(const_twist_view<float> xi, mat6_view<float> J);
+void se3_left_jacobian(const_twist_view<double> xi, mat6_view<double> J);
+void se3_right_jacobian_inv(const_twist_view<float> xi, mat6_view<float> J);
+void se3_right_jacobian_inv(const_twist_view<double> xi, mat6_view<double> J);
+void se3_left_jacobian_inv(const_twist_view<float> xi, mat6_view<float> J);
+void se3_left_jacobian_inv(const_twist_view<double> xi, mat6_view<double> J);
+
 }  // namespace rigidbatch
 #pragma GCC visibility pop

@@ -1,7 +1,8 @@
 #pragma once
-// The tangent-space operations as the driver sees them: rotation vectors 3 planes, 3x3 Jacobians
-// 9 (row-major).
+// The tangent-space operations as the driver sees them: rotation vectors 3 planes, twists 6,
+// Jacobians 9 (3x3) or 36 (6x6), row-major.
 #include "driver/op_shape.hpp"
+#include "tangent/se3_jacobians.hpp"
 #include "tangent/so3_jacobians.hpp"
 
 namespace rigidbatch::detail {
@@ -14,5 +15,14 @@ using so3_right_jacobian_op = so3_jacobian_op<so3_jacobian_kind::right>;
 using so3_left_jacobian_op = so3_jacobian_op<so3_jacobian_kind::left>;
 using so3_right_jacobian_inv_op = so3_jacobian_op<so3_jacobian_kind::right_inverse>;
 using so3_left_jacobian_inv_op = so3_jacobian_op<so3_jacobian_kind::left_inverse>;
+
+template <so3_jacobian_kind Kind>
+struct se3_jacobian_op : op_shape<6, 36> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { se3_jacobian<Kind>(in, out); }
+};
+using se3_right_jacobian_op = se3_jacobian_op<so3_jacobian_kind::right>;
+using se3_left_jacobian_op = se3_jacobian_op<so3_jacobian_kind::left>;
+using se3_right_jacobian_inv_op = se3_jacobian_op<so3_jacobian_kind::right_inverse>;
+using se3_left_jacobian_inv_op = se3_jacobian_op<so3_jacobian_kind::left_inverse>;
 
 }  // namespace rigidbatch::detail

@@ -58,4 +58,77 @@ Mat3<T> so3_right_jacobian_inv(const Vec3<T>& phi) {
   return so3_right_jacobian(phi).inverse();
 }
 
+// ---- SE(3) Jacobians, tangent (rho, phi) ------------------------------------------------------------
+
+// Barfoot's Q(rho, phi) = P/2 + c (WP + PW + WPW) + c2 (WWP + PWW - 3 WPW) + c3 (WPWW + WWPW),
+// P = hat(rho), W = hat(phi), with c = (t - sin t)/t^3, c2 = (t^2 + 2 cos t - 2)/(2 t^4),
+// c3 = (2 t - 3 sin t + t cos t)/(2 t^5). The closed forms cancel for small t: below t = 0.1 their
+// series through t^10 (first dropped terms below 1e-24).
+template <class T>
+Mat3<T> se3_q_block(const Vec3<T>& rho, const Vec3<T>& phi) {
+  using std::cos;
+  using std::sin;
+  const T t = phi.norm(), t2 = t * t;
+  T c = 0, c2 = 0, c3 = 0;
+  if (t < T(0.1)) {
+    // sum_k (-1)^k t^2k / (2k + 3)!, / (2k + 4)!, and (k + 1) / (2k + 5)!.
+    T f3 = 6, f4 = 24, f5 = 120, p = 1;
+    for (int k = 0; k <= 5; ++k) {
+      const T sign = k % 2 ? T(-1) : T(1);
+      c += sign * p / f3;
+      c2 += sign * p / f4;
+      c3 += sign * T(k + 1) * p / f5;
+      p *= t2;
+      f3 *= T((2 * k + 4) * (2 * k + 5));
+      f4 *= T((2 * k + 5) * (2 * k + 6));
+      f5 *= T((2 * k + 6) * (2 * k + 7));
+    }
+  } else {
+    c = (t - sin(t)) / (t2 * t);
+    c2 = (t2 + T(2) * cos(t) - T(2)) / (T(2) * t2 * t2);
+    c3 = (T(2) * t - T(3) * sin(t) + t * cos(t)) / (T(2) * t2 * t2 * t);
+  }
+  const Mat3<T> P = hat(rho), W = hat(phi);
+  return P / T(2) + c * (W * P + P * W + W * P * W) + c2 * (W * W * P + P * W * W - T(3) * W * P * W) +
+         c3 * (W * P * W * W + W * W * P * W);
+}
+
+template <class T>
+Mat6<T> se3_jacobian_of_blocks(const Mat3<T>& A, const Mat3<T>& U) {
+  Mat6<T> J = Mat6<T>::Zero();
+  J.template block<3, 3>(0, 0) = A;
+  J.template block<3, 3>(3, 3) = A;
+  J.template block<3, 3>(0, 3) = U;
+  return J;
+}
+
+// Jl(xi) = [[Jl(phi), Q(rho, phi)], [0, Jl(phi)]]: exp(xi + d) ~ exp(Jl(xi) d) exp(xi).
+template <class T>
+Mat6<T> se3_left_jacobian(const Vec6<T>& xi) {
+  const Vec3<T> rho = xi.template head<3>(), phi = xi.template tail<3>();
+  return se3_jacobian_of_blocks<T>(so3_left_jacobian(phi), se3_q_block(rho, phi));
+}
+
+// Jr(xi) = [[Jr(phi), Q(-rho, -phi)], [0, Jr(phi)]]: exp(xi + d) ~ exp(xi) exp(Jr(xi) d).
+template <class T>
+Mat6<T> se3_right_jacobian(const Vec6<T>& xi) {
+  const Vec3<T> rho = xi.template head<3>(), phi = xi.template tail<3>();
+  return se3_jacobian_of_blocks<T>(so3_right_jacobian(phi), se3_q_block<T>(-rho, -phi));
+}
+
+// Block-triangular inverse: [[A, U], [0, A]]^{-1} = [[A^{-1}, -A^{-1} U A^{-1}], [0, A^{-1}]].
+template <class T>
+Mat6<T> se3_jacobian_inverse(const Mat6<T>& J) {
+  const Mat3<T> Ai = J.template block<3, 3>(0, 0).inverse();
+  return se3_jacobian_of_blocks<T>(Ai, -Ai * J.template block<3, 3>(0, 3) * Ai);
+}
+template <class T>
+Mat6<T> se3_left_jacobian_inv(const Vec6<T>& xi) {
+  return se3_jacobian_inverse<T>(se3_left_jacobian(xi));
+}
+template <class T>
+Mat6<T> se3_right_jacobian_inv(const Vec6<T>& xi) {
+  return se3_jacobian_inverse<T>(se3_right_jacobian(xi));
+}
+
 }  // namespace rigidbatch::reference
