@@ -5,6 +5,7 @@
 
 #include "rigidbatch/error.hpp"
 #include "rigidbatch/reference/tangent.hpp"
+#include "rigidbatch/se3.hpp"
 #include "rigidbatch/tangent.hpp"
 #include "support/coverage.hpp"
 #include "support/se3_inputs.hpp"
@@ -276,6 +277,294 @@ void check_se3_identities() {
 TEST_P(Tangent, Se3JacobianIdentities) {
   check_se3_identities<float>();
   check_se3_identities<double>();
+}
+
+// ---- plus and minus ---------------------------------------------------------------------------------
+
+// Max over elements and components of |got - want| / scale, where want(x, y) may use the element's
+// own outputs y: the Jacobians of minus and of the between residual are compared with the
+// reference's Jacobians at the tangent the kernel returned, so that the log's rounding (checked
+// on its own) does not count twice.
+template <class T, std::size_t KO, std::size_t KI, class Kernel, class Want, class Scale>
+void expect_outputs_at_driver_sizes(const std::string& isa, const soa_batch<T, KI>& in, Kernel kernel, Want want,
+                                    Scale scale, ld bnd) {
+  for (std::size_t n : driver_sizes<T>(isa)) {
+    const auto x = prefix(in, n);
+    soa_batch<T, KO> out(n);
+    kernel(x, out);
+    worst_case w;
+    for (std::size_t i = 0; i < n; ++i) {
+      const values<KI> xi = element(x, i);
+      const values<KO> yi = element(out, i), wi = want(xi, yi);
+      for (std::size_t k = 0; k < KO; ++k) {
+        const ld e = std::fabs(yi[k] - wi[k]) / scale(xi, wi, k);
+        if (!(e <= w.error)) w = {std::isnan(e) ? ld(INFINITY) : e, i, k, yi[k], wi[k]};
+      }
+    }
+    log_accuracy<T>("size-" + std::to_string(n), w.error);
+    EXPECT_LE(w.error, bnd) << "size " << n << ": " << w.describe();
+  }
+}
+
+template <std::size_t K, int N>
+void put(values<K>& v, std::size_t first, const Eigen::Matrix<ld, N, N>& M) {
+  for (int k = 0; k < N * N; ++k) v[first + k] = M(k / N, k % N);
+}
+template <std::size_t K, int N>
+void put(values<K>& v, std::size_t first, const Eigen::Matrix<ld, N, 1>& x) {
+  for (int k = 0; k < N; ++k) v[first + k] = x(k);
+}
+template <std::size_t K>
+void put(values<K>& v, std::size_t first, const Pose& g) {
+  put(v, first, M3(g.R));
+  put(v, first + 9, V3(g.p));
+}
+
+// Planes [first, first + K2) of a batch, copied into a batch of their own.
+template <class T, std::size_t K2, std::size_t K>
+soa_batch<T, K2> components_batch(const soa_batch<T, K>& b, std::size_t first) {
+  soa_batch<T, K2> c(b.size());
+  for (std::size_t k = 0; k < K2; ++k) std::copy(b.plane(first + k), b.plane(first + k) + b.size(), c.plane(k));
+  return c;
+}
+
+// Tangents with t <= 3: minus and the between residual come back through log, which is two-valued
+// at t = pi; the Jacobians there would depend on which sign the rounding picks.
+// Edge cases first when n leaves room for random ones after them.
+template <class T>
+soa_batch<T, 3> tangent_inputs(std::size_t n, std::uint64_t seed) {
+  std::vector<V3> edges;
+  for (const V3& phi : jacobian_edge_rotation_vectors())
+    if (phi.norm() <= 3) edges.push_back(phi);
+  if (n < 2 * edges.size()) return random_rotation_vectors<T>(n, 3, seed);
+  return concat(to_batch<T>(edges), random_rotation_vectors<T>(n - edges.size(), 3, seed));
+}
+template <class T>
+soa_batch<T, 12> pose_inputs(std::size_t n, std::uint64_t seed) {
+  const auto edges = edge_poses();
+  if (n < 2 * edges.size()) return random_poses<T>(n, seed);
+  return concat(batch_of<T, 12>(edges), random_poses<T>(n - edges.size(), seed));
+}
+template <class T>
+soa_batch<T, 9> rotation_inputs(std::size_t n, std::uint64_t seed) {
+  return components_batch<T, 9>(pose_inputs<T>(n, seed), 0);
+}
+// X and Y = X exp(tau) for the minus tests, rounded to T.
+template <class T>
+soa_batch<T, 24> pose_pairs(std::size_t n, std::uint64_t seed) {
+  const auto X = pose_inputs<T>(n, seed);
+  const auto phi = tangent_inputs<T>(n, seed + 1);
+  const auto rho = random_points<T>(n, 1e3L, seed + 2);
+  soa_batch<T, 12> Y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec6 tau;
+    tau << vec3_of(element(rho, i)), vec3_of(element(phi, i));
+    set_element(Y, i, values_of(ref::se3_rplus(pose_of(element(X, i)), tau)));
+  }
+  return join(Y, X);
+}
+
+// The Jacobians of plus and minus are the SO(3) or SE(3) Jacobians (checked above) and adjoints:
+// unit-scale SO(3) entries; SE(3) upper-right blocks relative to their size, as above.
+ld block_scale(const values<6>& x, const ld* want36, std::size_t k) {
+  values<36> w;
+  std::copy(want36, want36 + 36, w.begin());
+  return se3_jacobian_scale(x, w, k);
+}
+
+template <class T>
+void check_so3_plus_minus(const std::string& isa) {
+  const std::size_t n = large_odd_size;
+  const auto Xt = join(rotation_inputs<T>(n, 9), tangent_inputs<T>(n, 10));
+  auto plus_k = [](const auto& in, auto& out) { so3_rplus(components<9>(in, 0), components<3>(in, 9), out); };
+  auto plus_r = [](const values<12>& v) { return values_of(M3(ref::so3_rplus(mat3_of(v), vec3_of(v, 9)))); };
+  expect_matches_reference_at_driver_sizes<T, 9>(isa, Xt, plus_k, plus_r, unit_scale{}, bound<T>);
+  auto plus_j_k = [](const auto& in, auto& out) {
+    so3_rplus(components<9>(in, 0), components<3>(in, 9), components<9>(out, 0), components<9>(out, 9),
+              components<9>(out, 18));
+  };
+  auto plus_j_r = [](const values<12>& v) {
+    values<27> w;
+    const V3 tau = vec3_of(v, 9);
+    put(w, 0, M3(ref::so3_rplus(mat3_of(v), tau)));
+    put(w, 9, M3(ref::so3_rplus_jacobian_x(tau)));
+    put(w, 18, M3(ref::so3_right_jacobian(tau)));
+    return w;
+  };
+  expect_matches_reference_at_driver_sizes<T, 27>(isa, Xt, plus_j_k, plus_j_r, unit_scale{}, bound<T>);
+
+  // Y (-) X with Y = X exp(tau): the tangent relative to max(1, t), as so3_log.
+  const auto poses = pose_pairs<T>(n, 11);
+  soa_batch<T, 18> YX = join(components_batch<T, 9>(poses, 0), components_batch<T, 9>(poses, 12));
+  auto minus_k = [](const auto& in, auto& out) { so3_rminus(components<9>(in, 0), components<9>(in, 9), out); };
+  auto minus_r = [](const values<18>& v) { return values_of(ref::so3_rminus(mat3_of(v), mat3_of(v, 9))); };
+  expect_matches_reference_at_driver_sizes<T, 3>(isa, YX, minus_k, minus_r, [](const values<3>& v) { return relative_to_norm(v); },
+                                                 bound<T>);
+  auto minus_j_k = [](const auto& in, auto& out) {
+    so3_rminus(components<9>(in, 0), components<9>(in, 9), components<3>(out, 0), components<9>(out, 3),
+               components<9>(out, 12));
+  };
+  auto minus_j_r = [](const values<18>& v, const values<21>& got) {
+    values<21> w;
+    put(w, 0, V3(ref::so3_rminus(mat3_of(v), mat3_of(v, 9))));
+    const V3 tau = vec3_of(got);
+    put(w, 3, M3(ref::so3_right_jacobian_inv(tau)));
+    put(w, 12, M3(-ref::so3_left_jacobian_inv(tau)));
+    return w;
+  };
+  auto minus_scale = [](const values<18>&, const values<21>& w, std::size_t k) {
+    return k < 3 ? relative_to_norm(w, 0, 3) : ld(1);
+  };
+  expect_outputs_at_driver_sizes<T, 21>(isa, YX, minus_j_k, minus_j_r, minus_scale, bound<T>);
+
+  expect_nonfinite_isolated<T, 27>(prefix(Xt, 200), plus_j_k, plus_j_r, unit_scale{}, bound<T>, poison_spread::some_output);
+  expect_nonfinite_isolated<T, 3>(prefix(YX, 200), minus_k, minus_r, [](const values<3>& v) { return relative_to_norm(v); },
+                                  bound<T>, poison_spread::whole_output);
+}
+RIGIDBATCH_COVERS(Tangent, So3PlusMinusMatchReference, "so3_rplus", "so3_rplus_jacobians", "so3_rminus",
+                  "so3_rminus_jacobians");
+TEST_P(Tangent, So3PlusMinusMatchReference) {
+  check_so3_plus_minus<float>(GetParam());
+  check_so3_plus_minus<double>(GetParam());
+}
+
+// The size of the translations that went into a pose output or a log: the rounding is relative to it.
+template <std::size_t K>
+ld translations(const values<K>& x, std::initializer_list<std::size_t> firsts) {
+  ld s = 0;
+  for (std::size_t f : firsts) s += norm_of(x, f, 3);
+  return s;
+}
+
+template <class T>
+void check_se3_plus_minus(const std::string& isa) {
+  const std::size_t n = large_odd_size;
+  const auto Xt = join(pose_inputs<T>(n, 12), join(random_points<T>(n, 1e3L, 13), tangent_inputs<T>(n, 14)));
+  auto plus_k = [](const auto& in, auto& out) { se3_rplus(components<12>(in, 0), components<6>(in, 12), out); };
+  auto plus_r = [](const values<18>& v) { return values_of(ref::se3_rplus(pose_of(v), vec6_of(v, 12))); };
+  // Y = X exp(tau): R entries unit-scale; p = R_X p_E + p_X rounds relative to |p_X| + |rho|.
+  auto plus_scale = [](const values<18>& x, const auto& want, std::size_t k) {
+    return k < 9 ? ld(1) : pose_component_scale(want, k, translations(x, {9, 12}));
+  };
+  expect_scaled_at_driver_sizes<T, 12>(isa, Xt, plus_k, plus_r,
+                                       [&](const values<18>& x, const values<12>& w, std::size_t k) { return plus_scale(x, w, k); },
+                                       bound<T>);
+  auto plus_j_k = [](const auto& in, auto& out) {
+    se3_rplus(components<12>(in, 0), components<6>(in, 12), components<12>(out, 0), components<36>(out, 12),
+              components<36>(out, 48));
+  };
+  auto plus_j_r = [](const values<18>& v) {
+    values<84> w;
+    const Vec6 tau = vec6_of(v, 12);
+    put(w, 0, ref::se3_rplus(pose_of(v), tau));
+    put(w, 12, M6(ref::se3_rplus_jacobian_x(tau)));
+    put(w, 48, M6(ref::se3_right_jacobian(tau)));
+    return w;
+  };
+  // Ad_{exp(tau)}^{-1}: its upper-right block -R^T hat(p) is of size |p| ~ |rho|.
+  auto plus_j_scale = [](const values<18>& x, const values<84>& w, std::size_t k) {
+    if (k < 12) return k < 9 ? ld(1) : std::max({ld(1), norm_of(w, 9, 3), translations(x, {9, 12})});
+    values<6> tau;
+    for (std::size_t j = 0; j < 6; ++j) tau[j] = x[12 + j];
+    return k < 48 ? block_scale(tau, &w[12], k - 12) : block_scale(tau, &w[48], k - 48);
+  };
+  expect_scaled_at_driver_sizes<T, 84>(isa, Xt, plus_j_k, plus_j_r, plus_j_scale, bound<T>);
+
+  const auto YX = pose_pairs<T>(n, 15);
+  auto minus_k = [](const auto& in, auto& out) { se3_rminus(components<12>(in, 0), components<12>(in, 12), out); };
+  auto minus_r = [](const values<24>& v) { return values_of(ref::se3_rminus(pose_of(v), pose_of(v, 12))); };
+  // The log of X^{-1} Y: rho relative to max(1, |rho|, |p_X| + |p_Y|), phi to max(1, t).
+  auto tangent_scale = [](const values<24>& x, const auto& w, std::size_t k) {
+    return k < 3 ? std::max({ld(1), norm_of(w, 0, 3), translations(x, {9, 21})}) : std::max(ld(1), norm_of(w, 3, 3));
+  };
+  expect_scaled_at_driver_sizes<T, 6>(isa, YX, minus_k, minus_r,
+                                      [&](const values<24>& x, const values<6>& w, std::size_t k) { return tangent_scale(x, w, k); },
+                                      bound<T>);
+  auto minus_j_k = [](const auto& in, auto& out) {
+    se3_rminus(components<12>(in, 0), components<12>(in, 12), components<6>(out, 0), components<36>(out, 6),
+               components<36>(out, 42));
+  };
+  auto minus_j_r = [](const values<24>& v, const values<78>& got) {
+    values<78> w;
+    put(w, 0, Vec6(ref::se3_rminus(pose_of(v), pose_of(v, 12))));
+    const Vec6 tau = vec6_of(got);
+    put(w, 6, M6(ref::se3_right_jacobian_inv(tau)));
+    put(w, 42, M6(-ref::se3_left_jacobian_inv(tau)));
+    return w;
+  };
+  auto minus_j_scale = [&](const values<24>& x, const values<78>& w, std::size_t k) {
+    if (k < 6) return tangent_scale(x, w, k);
+    values<6> tau;
+    for (std::size_t j = 0; j < 6; ++j) tau[j] = w[j];
+    return k < 42 ? block_scale(tau, &w[6], k - 6) : block_scale(tau, &w[42], k - 42);
+  };
+  expect_outputs_at_driver_sizes<T, 78>(isa, YX, minus_j_k, minus_j_r, minus_j_scale, bound<T>);
+
+  auto per_lane = [](const auto& v) { return relative_to_norm(v); };
+  expect_nonfinite_isolated<T, 12>(prefix(Xt, 200), plus_k, plus_r, per_lane, bound<T>, poison_spread::some_output);
+  expect_nonfinite_isolated<T, 6>(prefix(YX, 200), minus_k, minus_r, per_lane, bound<T>, poison_spread::whole_output);
+}
+RIGIDBATCH_COVERS(Tangent, Se3PlusMinusMatchReference, "se3_rplus", "se3_rplus_jacobians", "se3_rminus",
+                  "se3_rminus_jacobians");
+TEST_P(Tangent, Se3PlusMinusMatchReference) {
+  check_se3_plus_minus<float>(GetParam());
+  check_se3_plus_minus<double>(GetParam());
+}
+
+// Jacobians of plus and minus against central differences of the reference (poses with |p| <= 10,
+// t <= 2.5), relative to the largest entry of the Jacobian (the differences' error scales with it).
+template <class T>
+void check_plus_minus_finite_differences() {
+  const std::size_t n = 100;
+  const auto X = join(random_rotations<T>(n, 16), random_points<T>(n, 10, 17));
+  const auto tau = join(random_points<T>(n, 3, 18), random_rotation_vectors<T>(n, 2.5L, 19));
+  auto Y = X;
+  for (std::size_t i = 0; i < n; ++i) set_element(Y, i, values_of(ref::se3_rplus(pose_of(element(X, i)), vec6_of(element(tau, i)))));
+  pose_batch<T> out(n);
+  twist_batch<T> m(n);
+  mat6_batch<T> JpX(n), Jpt(n), JmY(n), JmX(n);
+  se3_rplus(X, tau, out, JpX, Jpt);
+  se3_rminus(Y, X, m, JmY, JmX);
+  rot3_batch<T> Ro(n);
+  vec3_batch<T> mo(n);
+  mat3_batch<T> J3[4] = {mat3_batch<T>(n), mat3_batch<T>(n), mat3_batch<T>(n), mat3_batch<T>(n)};
+  so3_rplus(components<9>(X, 0), components<3>(tau, 3), Ro, J3[0], J3[1]);
+  so3_rminus(components<9>(Y, 0), components<9>(X, 0), mo, J3[2], J3[3]);
+  ld worst6[4] = {0, 0, 0, 0}, worst3[4] = {0, 0, 0, 0};
+  auto step6 = [](int k, ld s) { Vec6 d = Vec6::Zero(); d(k) = s; return d; };
+  auto step3 = [](int k, ld s) { V3 d = V3::Zero(); d(k) = s; return d; };
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pose x = pose_of(element(X, i)), y = pose_of(element(Y, i));
+    const Vec6 t = vec6_of(element(tau, i));
+    const Pose xt = ref::se3_rplus(x, t);
+    const M6 fd6[4] = {
+        central_difference<6>([&](int k, ld s) { return ref::se3_rminus(ref::se3_rplus(ref::se3_rplus(x, step6(k, s)), t), xt); }, fd_step),
+        central_difference<6>([&](int k, ld s) { return ref::se3_rminus(ref::se3_rplus<ld>(x, t + step6(k, s)), xt); }, fd_step),
+        central_difference<6>([&](int k, ld s) { return ref::se3_rminus(ref::se3_rplus(y, step6(k, s)), x); }, fd_step),
+        central_difference<6>([&](int k, ld s) { return ref::se3_rminus(y, ref::se3_rplus(x, step6(k, s))); }, fd_step)};
+    const mat6_batch<T>* got6[4] = {&JpX, &Jpt, &JmY, &JmX};
+    for (int j = 0; j < 4; ++j)
+      worst6[j] = std::max(worst6[j], (mat6_of(element(*got6[j], i)) - fd6[j]).cwiseAbs().maxCoeff() /
+                                          std::max(ld(1), fd6[j].cwiseAbs().maxCoeff()));
+    const M3 Rx = x.R, Ry = y.R;
+    const V3 phi = t.tail<3>();
+    const M3 Rxt = ref::so3_rplus(Rx, phi);
+    const M3 fd3[4] = {
+        central_difference<3>([&](int k, ld s) { return ref::so3_rminus<ld>(ref::so3_rplus<ld>(ref::so3_rplus<ld>(Rx, step3(k, s)), phi), Rxt); }, fd_step),
+        central_difference<3>([&](int k, ld s) { return ref::so3_rminus<ld>(ref::so3_rplus<ld>(Rx, phi + step3(k, s)), Rxt); }, fd_step),
+        central_difference<3>([&](int k, ld s) { return ref::so3_rminus<ld>(ref::so3_rplus<ld>(Ry, step3(k, s)), Rx); }, fd_step),
+        central_difference<3>([&](int k, ld s) { return ref::so3_rminus<ld>(Ry, ref::so3_rplus<ld>(Rx, step3(k, s))); }, fd_step)};
+    for (int j = 0; j < 4; ++j) worst3[j] = std::max(worst3[j], (mat3_of(element(J3[j], i)) - fd3[j]).cwiseAbs().maxCoeff());
+  }
+  const char* names[4] = {"plus, X", "plus, tau", "minus, Y", "minus, X"};
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_LE(worst6[j], fd_bound<T>) << "SE(3) " << names[j];
+    EXPECT_LE(worst3[j], fd_bound<T>) << "SO(3) " << names[j];
+  }
+}
+TEST_P(Tangent, PlusMinusJacobiansMatchFiniteDifferences) {
+  check_plus_minus_finite_differences<float>();
+  check_plus_minus_finite_differences<double>();
 }
 
 TEST(TangentArguments, BadCallsNameTheArgument) {

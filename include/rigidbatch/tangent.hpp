@@ -13,7 +13,9 @@
 //
 // All functions throw rigidbatch::error, before writing anything, when views differ in size, a
 // plane is null while the size is not 0, or outputs overlap each other or partly overlap an input.
-// NaN or Inf in an element makes every output of that element non-finite, and no other element's.
+// NaN or Inf in an element gives non-finite outputs in that element only: every output of a
+// Jacobian or log it reaches (a product such as X exp(tau) spreads a non-finite entry of X to the
+// entries it multiplies).
 // Measured max errors against the long-double reference: the README's accuracy table.
 #include "rigidbatch/soa.hpp"
 
@@ -56,6 +58,38 @@ void se3_right_jacobian_inv(const_twist_view<float> xi, mat6_view<float> J);
 void se3_right_jacobian_inv(const_twist_view<double> xi, mat6_view<double> J);
 void se3_left_jacobian_inv(const_twist_view<float> xi, mat6_view<float> J);
 void se3_left_jacobian_inv(const_twist_view<double> xi, mat6_view<double> J);
+
+// ---- plus and minus -----------------------------------------------------------------------------------
+// Y = X (+) tau = X exp(tau); with Jacobians J_X = dY/dX = Ad_{exp(tau)}^{-1} (exp(tau)^T for SO(3))
+// and J_tau = dY/dtau = Jr(tau).
+void so3_rplus(const_rot3_view<float> X, const_vec3_view<float> tau, rot3_view<float> Y);
+void so3_rplus(const_rot3_view<double> X, const_vec3_view<double> tau, rot3_view<double> Y);
+void so3_rplus(const_rot3_view<float> X, const_vec3_view<float> tau, rot3_view<float> Y, mat3_view<float> J_X,
+               mat3_view<float> J_tau);
+void so3_rplus(const_rot3_view<double> X, const_vec3_view<double> tau, rot3_view<double> Y, mat3_view<double> J_X,
+               mat3_view<double> J_tau);
+void se3_rplus(const_pose_view<float> X, const_twist_view<float> tau, pose_view<float> Y);
+void se3_rplus(const_pose_view<double> X, const_twist_view<double> tau, pose_view<double> Y);
+void se3_rplus(const_pose_view<float> X, const_twist_view<float> tau, pose_view<float> Y, mat6_view<float> J_X,
+               mat6_view<float> J_tau);
+void se3_rplus(const_pose_view<double> X, const_twist_view<double> tau, pose_view<double> Y, mat6_view<double> J_X,
+               mat6_view<double> J_tau);
+
+// tau = Y (-) X = log(X^{-1} Y), t in [0, pi] (so3_log / se3_log of X^{-1} Y); with Jacobians
+// J_Y = dtau/dY = Jr^{-1}(tau) and J_X = dtau/dX = -Jl^{-1}(tau). At t = pi exactly the log has two
+// values and the Jacobians follow the one returned.
+void so3_rminus(const_rot3_view<float> Y, const_rot3_view<float> X, vec3_view<float> tau);
+void so3_rminus(const_rot3_view<double> Y, const_rot3_view<double> X, vec3_view<double> tau);
+void so3_rminus(const_rot3_view<float> Y, const_rot3_view<float> X, vec3_view<float> tau, mat3_view<float> J_Y,
+                mat3_view<float> J_X);
+void so3_rminus(const_rot3_view<double> Y, const_rot3_view<double> X, vec3_view<double> tau, mat3_view<double> J_Y,
+                mat3_view<double> J_X);
+void se3_rminus(const_pose_view<float> Y, const_pose_view<float> X, twist_view<float> tau);
+void se3_rminus(const_pose_view<double> Y, const_pose_view<double> X, twist_view<double> tau);
+void se3_rminus(const_pose_view<float> Y, const_pose_view<float> X, twist_view<float> tau, mat6_view<float> J_Y,
+                mat6_view<float> J_X);
+void se3_rminus(const_pose_view<double> Y, const_pose_view<double> X, twist_view<double> tau, mat6_view<double> J_Y,
+                mat6_view<double> J_X);
 
 }  // namespace rigidbatch
 #pragma GCC visibility pop

@@ -33,14 +33,17 @@ template <> struct jacobian_terms<float> { static constexpr std::size_t n = 6; }
 template <> struct jacobian_terms<double> { static constexpr std::size_t n = 9; };
 
 template <class B>
-RB_KERNEL jacobian_coefficients<B> so3_jacobian_coefficients(const B* phi) {
+RB_KERNEL jacobian_coefficients<B> jacobian_coefficients_of(const rodrigues_coefficients<B>& k) {
   using T = typename B::value_type;
   // (t - sin t)/t^3 = sum_k (-1)^k t^2k / (2k + 3)!.
   static constexpr even_series<T, jacobian_terms<T>::n, 3> c_series{};
-  const rodrigues_coefficients<B> k = rodrigues(phi[0], phi[1], phi[2]);
   const auto small = k.theta2 < B(jacobian_series_theta2<T>);
   const B c = select(small, horner(c_series, k.theta2), (B(1) - k.a) / select(small, B(1), k.theta2));
   return {k.theta2, k.b, c, se3_inverse_jacobian_d(k)};
+}
+template <class B>
+RB_KERNEL jacobian_coefficients<B> so3_jacobian_coefficients(const B* phi) {
+  return jacobian_coefficients_of(rodrigues(phi[0], phi[1], phi[2]));
 }
 
 }  // namespace rigidbatch::detail

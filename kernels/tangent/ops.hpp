@@ -1,7 +1,8 @@
 #pragma once
 // The tangent-space operations as the driver sees them: rotation vectors 3 planes, twists 6,
-// Jacobians 9 (3x3) or 36 (6x6), row-major.
+// rotations 9, poses 12, Jacobians 9 (3x3) or 36 (6x6), row-major.
 #include "driver/op_shape.hpp"
+#include "tangent/plus_minus.hpp"
 #include "tangent/se3_jacobians.hpp"
 #include "tangent/so3_jacobians.hpp"
 
@@ -24,5 +25,39 @@ using se3_right_jacobian_op = se3_jacobian_op<so3_jacobian_kind::right>;
 using se3_left_jacobian_op = se3_jacobian_op<so3_jacobian_kind::left>;
 using se3_right_jacobian_inv_op = se3_jacobian_op<so3_jacobian_kind::right_inverse>;
 using se3_left_jacobian_inv_op = se3_jacobian_op<so3_jacobian_kind::left_inverse>;
+
+// Plus and minus, with or without their Jacobians (the Jacobian planes follow the result's).
+struct so3_rplus_op : op_shape<12, 9> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    so3_rplus(in, in + 9, out, static_cast<B*>(nullptr));
+  }
+};
+struct so3_rplus_jacobians_op : op_shape<12, 27> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { so3_rplus(in, in + 9, out, out + 9); }
+};
+struct so3_rminus_op : op_shape<18, 3> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    so3_rminus(in, in + 9, out, static_cast<B*>(nullptr));
+  }
+};
+struct so3_rminus_jacobians_op : op_shape<18, 21> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { so3_rminus(in, in + 9, out, out + 3); }
+};
+struct se3_rplus_op : op_shape<18, 12> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    se3_rplus(in, in + 12, out, static_cast<B*>(nullptr));
+  }
+};
+struct se3_rplus_jacobians_op : op_shape<18, 84> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { se3_rplus(in, in + 12, out, out + 12); }
+};
+struct se3_rminus_op : op_shape<24, 6> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    se3_rminus(in, in + 12, out, static_cast<B*>(nullptr));
+  }
+};
+struct se3_rminus_jacobians_op : op_shape<24, 78> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { se3_rminus(in, in + 12, out, out + 6); }
+};
 
 }  // namespace rigidbatch::detail

@@ -131,4 +131,34 @@ Mat6<T> se3_right_jacobian_inv(const Vec6<T>& xi) {
   return se3_jacobian_inverse<T>(se3_right_jacobian(xi));
 }
 
+// ---- plus and minus, right perturbations ------------------------------------------------------------
+
+template <class T>
+Mat3<T> so3_rplus(const Mat3<T>& X, const Vec3<T>& tau) {
+  return X * so3_exp(tau);
+}
+template <class T>
+Vec3<T> so3_rminus(const Mat3<T>& Y, const Mat3<T>& X) {
+  return so3_log<T>(X.transpose() * Y);
+}
+template <class T>
+Pose<T> se3_rplus(const Pose<T>& X, const Vec6<T>& tau) {
+  return se3_compose(X, se3_exp(tau));
+}
+template <class T>
+Vec6<T> se3_rminus(const Pose<T>& Y, const Pose<T>& X) {
+  return se3_log(se3_compose(se3_inverse(X), Y));
+}
+
+// Jacobians of X (+) tau: with respect to X, Ad_{exp(tau)}^{-1} (exp(tau)^T for SO(3)); with respect
+// to tau, Jr(tau). Of Y (-) X = tau: Jr^{-1}(tau) with respect to Y, -Jl^{-1}(tau) with respect to X.
+template <class T>
+Mat3<T> so3_rplus_jacobian_x(const Vec3<T>& tau) {
+  return so3_exp(tau).transpose();
+}
+template <class T>
+Mat6<T> se3_rplus_jacobian_x(const Vec6<T>& tau) {
+  return se3_adjoint(se3_inverse(se3_exp(tau)));
+}
+
 }  // namespace rigidbatch::reference
