@@ -567,6 +567,200 @@ TEST_P(Tangent, PlusMinusJacobiansMatchFiniteDifferences) {
   check_plus_minus_finite_differences<double>();
 }
 
+// ---- between factors ----------------------------------------------------------------------------------
+
+// Z, Xi, Xj with Xj = Xi Z exp(e) for a small-to-moderate error e (t <= 3): the residual is e.
+template <class T>
+soa_batch<T, 36> between_inputs(std::size_t n, std::uint64_t seed) {
+  const auto Z = pose_inputs<T>(n, seed), Xi = random_poses<T>(n, seed + 1);
+  const auto e_phi = tangent_inputs<T>(n, seed + 2);
+  const auto e_rho = random_points<T>(n, 10, seed + 3);
+  soa_batch<T, 12> Xj(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec6 e;
+    e << vec3_of(element(e_rho, i)), vec3_of(element(e_phi, i));
+    const Pose xz = ref::se3_compose(pose_of(element(Xi, i)), pose_of(element(Z, i)));
+    set_element(Xj, i, values_of(ref::se3_rplus(xz, e)));
+  }
+  return join(join(Z, Xi), Xj);
+}
+
+// The three poses' translations scaled down to |p| <= size.
+template <class T>
+soa_batch<T, 36> with_small_translations(const soa_batch<T, 36>& in, ld size) {
+  auto small = in;
+  for (std::size_t i = 0; i < in.size(); ++i)
+    for (std::size_t f : {9, 21, 33}) {
+      const ld s = std::max(ld(1), norm_of(element(in, i), f, 3) / size);
+      for (std::size_t k = 0; k < 3; ++k) small(i, f + k) = static_cast<T>(in(i, f + k) / s);
+    }
+  return small;
+}
+
+template <class T>
+void check_between(const std::string& isa) {
+  const auto in = between_inputs<T>(large_odd_size, 20);
+  // The residual is the log of a pose made of three: rho relative to the translations summed.
+  auto r_scale = [](const values<36>& x, const auto& w, std::size_t k) {
+    return k < 3 ? std::max({ld(1), norm_of(w, 0, 3), translations(x, {9, 21, 33})}) : std::max(ld(1), norm_of(w, 3, 3));
+  };
+  auto res_k = [](const auto& in_, auto& out) {
+    se3_between(components<12>(in_, 0), components<12>(in_, 12), components<12>(in_, 24), out);
+  };
+  auto res_r = [](const values<36>& v) { return values_of(ref::se3_between(pose_of(v), pose_of(v, 12), pose_of(v, 24)).r); };
+  expect_scaled_at_driver_sizes<T, 6>(isa, in, res_k, res_r,
+                                      [&](const values<36>& x, const values<6>& w, std::size_t k) { return r_scale(x, w, k); },
+                                      bound<T>);
+  auto full_k = [](const auto& in_, auto& out) {
+    se3_between(components<12>(in_, 0), components<12>(in_, 12), components<12>(in_, 24), components<6>(out, 0),
+                components<36>(out, 6), components<36>(out, 42));
+  };
+  // The Jacobians at the residual the kernel returned: J_j = Jr^{-1}(r), J_i = -J_j Ad_{Xj^{-1} Xi};
+  // the upper-right block of J_i mixes translations of the size of Xi's and Xj's.
+  auto full_r = [](const values<36>& v, const values<78>& got) {
+    values<78> w;
+    const Pose Xi = pose_of(v, 12), Xj = pose_of(v, 24);
+    put(w, 0, Vec6(ref::se3_between(pose_of(v), Xi, Xj).r));
+    const M6 Jj = ref::se3_right_jacobian_inv<ld>(vec6_of(got));
+    put(w, 6, M6(-Jj * ref::se3_adjoint(ref::se3_compose(ref::se3_inverse(Xj), Xi))));
+    put(w, 42, Jj);
+    return w;
+  };
+  auto full_scale = [&](const values<36>& x, const values<78>& w, std::size_t k) {
+    if (k < 6) return r_scale(x, w, k);
+    values<6> r;
+    for (std::size_t j = 0; j < 6; ++j) r[j] = w[j];
+    if (k >= 42) return block_scale(r, &w[42], k - 42);
+    const std::size_t e = k - 6;
+    if (e / 6 >= 3 || e % 6 < 3) return ld(1);
+    return std::max(block_scale(r, &w[42], e), 8 * std::max(ld(1), translations(x, {21, 33})));
+  };
+  expect_outputs_at_driver_sizes<T, 78>(isa, in, full_k, full_r, full_scale, bound<T>);
+  // Isolation only (accuracy is checked above): op_check's helper scales each clean lane by
+  // max(1, |r|) alone, while rho rounds relative to the three translations summed; with each at
+  // most 1 that sum is below 3, hence 4 bounds.
+  auto per_lane = [](const auto& v) { return relative_to_norm(v); };
+  expect_nonfinite_isolated<T, 6>(with_small_translations(prefix(in, 200), 1), res_k, res_r, per_lane, 4 * bound<T>,
+                                  poison_spread::whole_output);
+}
+RIGIDBATCH_COVERS(Tangent, Se3BetweenMatchesReference, "se3_between", "se3_between_residual");
+TEST_P(Tangent, Se3BetweenMatchesReference) {
+  check_between<float>(GetParam());
+  check_between<double>(GetParam());
+}
+
+template <class T>
+void check_so3_between(const std::string& isa) {
+  const auto poses = between_inputs<T>(large_odd_size, 21);
+  const auto in = join(join(components_batch<T, 9>(poses, 0), components_batch<T, 9>(poses, 12)),
+                       components_batch<T, 9>(poses, 24));
+  auto res_k = [](const auto& in_, auto& out) {
+    so3_between(components<9>(in_, 0), components<9>(in_, 9), components<9>(in_, 18), out);
+  };
+  auto res_r = [](const values<27>& v) { return values_of(ref::so3_between(mat3_of(v), mat3_of(v, 9), mat3_of(v, 18)).r); };
+  expect_matches_reference_at_driver_sizes<T, 3>(isa, in, res_k, res_r, [](const values<3>& v) { return relative_to_norm(v); },
+                                                 bound<T>);
+  auto full_k = [](const auto& in_, auto& out) {
+    so3_between(components<9>(in_, 0), components<9>(in_, 9), components<9>(in_, 18), components<3>(out, 0),
+                components<9>(out, 3), components<9>(out, 12));
+  };
+  auto full_r = [](const values<27>& v, const values<21>& got) {
+    values<21> w;
+    const M3 Ri = mat3_of(v, 9), Rj = mat3_of(v, 18);
+    put(w, 0, V3(ref::so3_between(mat3_of(v), Ri, Rj).r));
+    const M3 Jj = ref::so3_right_jacobian_inv<ld>(vec3_of(got));
+    put(w, 3, M3(-Jj * Rj.transpose() * Ri));
+    put(w, 12, Jj);
+    return w;
+  };
+  auto full_scale = [](const values<27>&, const values<21>& w, std::size_t k) {
+    return k < 3 ? relative_to_norm(w, 0, 3) : ld(1);
+  };
+  expect_outputs_at_driver_sizes<T, 21>(isa, in, full_k, full_r, full_scale, bound<T>);
+  expect_nonfinite_isolated<T, 3>(prefix(in, 200), res_k, res_r, [](const values<3>& v) { return relative_to_norm(v); },
+                                  bound<T>, poison_spread::whole_output);
+}
+RIGIDBATCH_COVERS(Tangent, So3BetweenMatchesReference, "so3_between", "so3_between_residual");
+TEST_P(Tangent, So3BetweenMatchesReference) {
+  check_so3_between<float>(GetParam());
+  check_so3_between<double>(GetParam());
+}
+
+// The signs of the between Jacobians by central differences of the reference residual under right
+// perturbations of Xi and Xj, and the chain rule: r = Xj (-) (Xi Z), so J_j is minus's dY and J_i
+// is minus's dX times d(Xi Z)/dXi = Ad_{Z^{-1}}, all from the kernels.
+template <class T>
+void check_between_derivatives() {
+  const std::size_t n = 100;
+  const auto in = between_inputs<T>(n, 22);
+  // Moderate translations for the differences.
+  const auto small = with_small_translations(in, 10);
+  const auto Z = components_batch<T, 12>(small, 0), Xi = components_batch<T, 12>(small, 12),
+             Xj = components_batch<T, 12>(small, 24);
+  twist_batch<T> r(n), m(n);
+  mat6_batch<T> Ji(n), Jj(n), JmY(n), JmX(n);
+  se3_between(Z, Xi, Xj, r, Ji, Jj);
+  pose_batch<T> XiZ(n);
+  se3_compose(Xi, Z, XiZ);
+  se3_rminus(Xj, XiZ, m, JmY, JmX);
+  ld fd_i = 0, fd_j = 0, chain_i = 0, chain_j = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pose z = pose_of(element(Z, i)), xi = pose_of(element(Xi, i)), xj = pose_of(element(Xj, i));
+    auto res = [&](const Pose& a, const Pose& b) { return ref::se3_between(z, a, b).r; };
+    auto step = [](int k, ld s) { Vec6 d = Vec6::Zero(); d(k) = s; return d; };
+    const M6 di = central_difference<6>([&](int k, ld s) { return res(ref::se3_rplus(xi, step(k, s)), xj); }, fd_step);
+    const M6 dj = central_difference<6>([&](int k, ld s) { return res(xi, ref::se3_rplus(xj, step(k, s))); }, fd_step);
+    const M6 ji = mat6_of(element(Ji, i)), jj = mat6_of(element(Jj, i));
+    fd_i = std::max(fd_i, (ji - di).cwiseAbs().maxCoeff() / std::max(ld(1), di.cwiseAbs().maxCoeff()));
+    fd_j = std::max(fd_j, (jj - dj).cwiseAbs().maxCoeff() / std::max(ld(1), dj.cwiseAbs().maxCoeff()));
+    // Chain rule, products in long double of kernel outputs (each within a few bounds of the
+    // reference, entries summed over six products): relative to the largest entry, 16 bounds.
+    const M6 chained = mat6_of(element(JmX, i)) * ref::se3_adjoint(ref::se3_inverse(z));
+    chain_i = std::max(chain_i, (ji - chained).cwiseAbs().maxCoeff() / std::max(ld(1), chained.cwiseAbs().maxCoeff()));
+    chain_j = std::max(chain_j, (jj - mat6_of(element(JmY, i))).cwiseAbs().maxCoeff() / std::max(ld(1), jj.cwiseAbs().maxCoeff()));
+  }
+  EXPECT_LE(fd_i, fd_bound<T>) << "J_i against finite differences";
+  EXPECT_LE(fd_j, fd_bound<T>) << "J_j against finite differences";
+  EXPECT_LE(chain_i, 16 * bound<T>) << "J_i = d(minus)/dX Ad_{Z^-1}";
+  EXPECT_LE(chain_j, 16 * bound<T>) << "J_j = d(minus)/dY";
+}
+TEST_P(Tangent, BetweenJacobiansMatchFiniteDifferencesAndChainRule) {
+  check_between_derivatives<float>();
+  check_between_derivatives<double>();
+}
+
+// Xj = Xi Z exactly in the reference, rounded to T: the residual vanishes to rounding, J_j = I and
+// J_i = -Ad_{Z^{-1}} to the same.
+template <class T>
+void check_between_at_zero() {
+  const std::size_t n = 2000;
+  const auto Z = random_poses<T>(n, 23), Xi = random_poses<T>(n, 24);
+  pose_batch<T> Xj(n);
+  for (std::size_t i = 0; i < n; ++i)
+    set_element(Xj, i, values_of(ref::se3_compose(pose_of(element(Xi, i)), pose_of(element(Z, i)))));
+  twist_batch<T> r(n);
+  mat6_batch<T> Ji(n), Jj(n);
+  se3_between(Z, Xi, Xj, r, Ji, Jj);
+  ld res = 0, jj = 0, ji = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pose z = pose_of(element(Z, i));
+    // The rounding of three poses' translations moves the residual's rho by that much: relative to
+    // their sum, a few roundings (4 bounds); the Jacobians' entries move with r, by <= 2 |r|.
+    const ld size = std::max(ld(1), norm_of(element(Z, i), 9, 3) + norm_of(element(Xi, i), 9, 3) + norm_of(element(Xj, i), 9, 3));
+    res = std::max(res, vec6_of(element(r, i)).cwiseAbs().maxCoeff() / size);
+    jj = std::max(jj, (mat6_of(element(Jj, i)) - M6::Identity()).cwiseAbs().maxCoeff() / size);
+    const M6 want = -ref::se3_adjoint(ref::se3_inverse(z));
+    ji = std::max(ji, (mat6_of(element(Ji, i)) - want).cwiseAbs().maxCoeff() / size);
+  }
+  EXPECT_LE(res, 4 * bound<T>) << "residual at Xj = Xi Z";
+  EXPECT_LE(jj, 4 * bound<T>) << "J_j = I at Xj = Xi Z";
+  EXPECT_LE(ji, 4 * bound<T>) << "J_i = -Ad_{Z^-1} at Xj = Xi Z";
+}
+TEST_P(Tangent, BetweenVanishesAtTheMeasurement) {
+  check_between_at_zero<float>();
+  check_between_at_zero<double>();
+}
+
 TEST(TangentArguments, BadCallsNameTheArgument) {
   vec3_batch<double> phi(4);
   mat3_batch<double> J(5);

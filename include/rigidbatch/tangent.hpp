@@ -91,5 +91,27 @@ void se3_rminus(const_pose_view<float> Y, const_pose_view<float> X, twist_view<f
 void se3_rminus(const_pose_view<double> Y, const_pose_view<double> X, twist_view<double> tau, mat6_view<double> J_Y,
                 mat6_view<double> J_X);
 
+// ---- between factors of pose-graph SLAM -----------------------------------------------------------------
+// For a measurement Z of the motion from Xi to Xj: the residual r = log(Z^{-1} Xi^{-1} Xj) and, in
+// the same pass, its Jacobians with respect to right perturbations of Xi and Xj,
+//   J_i = -Jr^{-1}(r) Ad_{Xj^{-1} Xi},   J_j = Jr^{-1}(r)
+// (r = Xj (-) (Xi Z): J_j is minus's J_Y, J_i minus's J_X times Ad_{Z^{-1}}). r = 0, J_j = I and
+// J_i = -Ad_{Z^{-1}} when Xj = Xi Z. The SO(3) form takes rotations and gives 3-vectors and 3x3
+// Jacobians (Ad_R = R). The residual alone: the overloads without J_i, J_j.
+void so3_between(const_rot3_view<float> Z, const_rot3_view<float> Ri, const_rot3_view<float> Rj, vec3_view<float> r);
+void so3_between(const_rot3_view<double> Z, const_rot3_view<double> Ri, const_rot3_view<double> Rj,
+                 vec3_view<double> r);
+void so3_between(const_rot3_view<float> Z, const_rot3_view<float> Ri, const_rot3_view<float> Rj, vec3_view<float> r,
+                 mat3_view<float> J_i, mat3_view<float> J_j);
+void so3_between(const_rot3_view<double> Z, const_rot3_view<double> Ri, const_rot3_view<double> Rj,
+                 vec3_view<double> r, mat3_view<double> J_i, mat3_view<double> J_j);
+void se3_between(const_pose_view<float> Z, const_pose_view<float> Xi, const_pose_view<float> Xj, twist_view<float> r);
+void se3_between(const_pose_view<double> Z, const_pose_view<double> Xi, const_pose_view<double> Xj,
+                 twist_view<double> r);
+void se3_between(const_pose_view<float> Z, const_pose_view<float> Xi, const_pose_view<float> Xj, twist_view<float> r,
+                 mat6_view<float> J_i, mat6_view<float> J_j);
+void se3_between(const_pose_view<double> Z, const_pose_view<double> Xi, const_pose_view<double> Xj,
+                 twist_view<double> r, mat6_view<double> J_i, mat6_view<double> J_j);
+
 }  // namespace rigidbatch
 #pragma GCC visibility pop

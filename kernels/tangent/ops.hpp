@@ -2,6 +2,7 @@
 // The tangent-space operations as the driver sees them: rotation vectors 3 planes, twists 6,
 // rotations 9, poses 12, Jacobians 9 (3x3) or 36 (6x6), row-major.
 #include "driver/op_shape.hpp"
+#include "tangent/between.hpp"
 #include "tangent/plus_minus.hpp"
 #include "tangent/se3_jacobians.hpp"
 #include "tangent/so3_jacobians.hpp"
@@ -58,6 +59,28 @@ struct se3_rminus_op : op_shape<24, 6> {
 };
 struct se3_rminus_jacobians_op : op_shape<24, 78> {
   template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { se3_rminus(in, in + 12, out, out + 6); }
+};
+
+// Between factors: Z, Xi, Xj in; r, then J_i and J_j.
+struct so3_between_residual_op : op_shape<27, 3> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    so3_between(in, in + 9, in + 18, out, static_cast<B*>(nullptr));
+  }
+};
+struct so3_between_op : op_shape<27, 21> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    so3_between(in, in + 9, in + 18, out, out + 3);
+  }
+};
+struct se3_between_residual_op : op_shape<36, 6> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    se3_between(in, in + 12, in + 24, out, static_cast<B*>(nullptr));
+  }
+};
+struct se3_between_op : op_shape<36, 78> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    se3_between(in, in + 12, in + 24, out, out + 6);
+  }
 };
 
 }  // namespace rigidbatch::detail

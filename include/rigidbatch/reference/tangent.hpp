@@ -161,4 +161,35 @@ Mat6<T> se3_rplus_jacobian_x(const Vec6<T>& tau) {
   return se3_adjoint(se3_inverse(se3_exp(tau)));
 }
 
+// ---- between factors ----------------------------------------------------------------------------------
+
+// r = log(Z^{-1} Xi^{-1} Xj); dr/dXi = -Jr^{-1}(r) Ad_{Xj^{-1} Xi}, dr/dXj = Jr^{-1}(r).
+template <class T>
+struct se3_between_result {
+  Vec6<T> r;
+  Mat6<T> J_i, J_j;
+};
+template <class T>
+se3_between_result<T> se3_between(const Pose<T>& Z, const Pose<T>& Xi, const Pose<T>& Xj) {
+  se3_between_result<T> out;
+  out.r = se3_log(se3_compose(se3_inverse(Z), se3_compose(se3_inverse(Xi), Xj)));
+  out.J_j = se3_right_jacobian_inv(out.r);
+  out.J_i = -out.J_j * se3_adjoint(se3_compose(se3_inverse(Xj), Xi));
+  return out;
+}
+
+template <class T>
+struct so3_between_result {
+  Vec3<T> r;
+  Mat3<T> J_i, J_j;
+};
+template <class T>
+so3_between_result<T> so3_between(const Mat3<T>& Z, const Mat3<T>& Ri, const Mat3<T>& Rj) {
+  so3_between_result<T> out;
+  out.r = so3_log<T>(Z.transpose() * Ri.transpose() * Rj);
+  out.J_j = so3_right_jacobian_inv(out.r);
+  out.J_i = -out.J_j * Rj.transpose() * Ri;
+  return out;
+}
+
 }  // namespace rigidbatch::reference
