@@ -96,6 +96,11 @@ struct soa_op {
   std::vector<native_peer<T, KI, KO>> native;
   // Memory traffic per element; defaults to (KI + KO) * sizeof(T).
   double bytes_per_element = 0;
+  // Batch sizes of the rows (default batch_sizes()), and whether they include the traffic floors:
+  // families with many wide-output operations keep their row count down this way (CI runs every
+  // row once).
+  std::vector<std::size_t> sizes;
+  bool floors = true;
   // Max |got - want| / max(1, |want|) the result check accepts. The test suite holds the real
   // accuracy bounds; this only catches a broken or mis-dispatched kernel.
   double tolerance = sizeof(T) == 4 ? 1e-4 : 1e-10;

@@ -81,7 +81,7 @@ template <class T, std::size_t KI, std::size_t KO>
 void register_op(const soa_op<T, KI, KO>& op) {
   const double bytes = op.bytes_per_element > 0 ? op.bytes_per_element : double((KI + KO) * sizeof(T));
   covers(op.entry.empty() ? op.name : op.entry, type_name<T>());
-  for (std::size_t n : batch_sizes()) {
+  for (std::size_t n : op.sizes.empty() ? batch_sizes() : op.sizes) {
     const std::string tail = std::string("/") + type_name<T>() + "/" + std::to_string(n);
     timed(benchmark::RegisterBenchmark((op.name + "/reference/-" + tail).c_str(), [op, n, bytes](benchmark::State& state) {
       auto& f = detail::fixture_for(op, n);
@@ -106,7 +106,7 @@ void register_op(const soa_op<T, KI, KO>& op) {
       }));
     }
     for (const std::string& isa : compiled_isas()) {
-      if (op.rigidbatch_prepared) break;  // data not in SoA planes: no plane traffic to compare with
+      if (op.rigidbatch_prepared || !op.floors) break;  // data not in SoA planes: no plane traffic to compare with
       // The floor: the same planes moved with no arithmetic (support/traffic.hpp).
       timed(benchmark::RegisterBenchmark((op.name + "/traffic/" + isa + tail).c_str(),
                                          [op, n, bytes, isa](benchmark::State& state) {
