@@ -29,7 +29,7 @@ namespace rigidbatch {
 // exp(phi + delta) ~ exp(phi) exp(Jr(phi) delta) ~ exp(Jl(phi) delta) exp(phi); Jl(phi) is the J of
 // se3_exp's p = J rho. c comes from its Taylor series below t^2 = 1 and d below t^2 = 0.01,
 // selected lane by lane (both branches agree to the type's rounding at the switch); b needs none.
-// Jr and Jl are defined for every finite phi. The inverses are finite for t < 2 pi (d has a pole
+// Jr and Jl are computed for every finite phi (the tests cover t <= pi). The inverses are finite for t < 2 pi (d has a pole
 // at t = 2 pi); their domain is t in [0, pi], where every rotation has its logarithm, and they are
 // accurate there up to t = pi included.
 void so3_right_jacobian(const_vec3_view<float> phi, mat3_view<float> J);

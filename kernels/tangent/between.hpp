@@ -2,9 +2,9 @@
 // Register kernels: the between factor of pose-graph SLAM. For a measurement Z of the relative
 // motion from Xi to Xj,
 //   r = log(Z^{-1} Xi^{-1} Xj),   J_i = dr/dXi = -Jr^{-1}(r) Ad_{Xj^{-1} Xi},   J_j = dr/dXj = Jr^{-1}(r)
-// (right perturbations Xi exp(d), Xj exp(d); Xi^{-1} Xj exp(d) = E exp(d) gives J_j, and
-// exp(-d) Xi^{-1} = Xi^{-1} exp(-Ad_{Xi} d) moves through Z^{-1} and E to -Ad_{E^{-1} Z^{-1}} d =
-// -Ad_{Xj^{-1} Xi} d on the right).
+// for right perturbations Xi exp(d), Xj exp(d): with E = Z^{-1} Xi^{-1} Xj, Z^{-1} Xi^{-1} Xj exp(d)
+// = E exp(d) gives J_j, and (Xi exp(d))^{-1} Xj = exp(-d) Xi^{-1} Xj = Xi^{-1} Xj exp(-Ad_{Xj^{-1} Xi} d)
+// gives J_i.
 #include "tangent/plus_minus.hpp"
 
 namespace rigidbatch::detail {
