@@ -39,7 +39,7 @@ void register_sequence(const std::string& name, ToRot3 to_rot3_fn, FromRot3 from
   soa_op<T, 3, 9> to_rot3;
   to_rot3.name = "euler_" + name + "_to_rot3";
   to_rot3.sizes = sizes;
-  to_rot3.traffic = false;
+  to_rot3.floors = false;
   to_rot3.make_input = [](std::size_t n, std::uint64_t s) { return random_angles<T, proper>(n, s); };
   to_rot3.rigidbatch = [to_rot3_fn](const auto& in, auto& out) { to_rot3_fn(in, out); };
   to_rot3.reference = [](const auto& in, auto& out) {
@@ -50,7 +50,7 @@ void register_sequence(const std::string& name, ToRot3 to_rot3_fn, FromRot3 from
   soa_op<T, 3, 4> to_quat;
   to_quat.name = "euler_" + name + "_to_quat";
   to_quat.sizes = sizes;
-  to_quat.traffic = false;
+  to_quat.floors = false;
   to_quat.make_input = [](std::size_t n, std::uint64_t s) { return random_angles<T, proper>(n, s); };
   to_quat.rigidbatch = [to_quat_fn](const auto& in, auto& out) { to_quat_fn(in, out); };
   to_quat.reference = [](const auto& in, auto& out) {
@@ -61,7 +61,7 @@ void register_sequence(const std::string& name, ToRot3 to_rot3_fn, FromRot3 from
   soa_op<T, 9, 3> from_rot3;
   from_rot3.name = "rot3_to_euler_" + name;
   from_rot3.sizes = sizes;
-  from_rot3.traffic = false;
+  from_rot3.floors = false;
   from_rot3.make_input = [](std::size_t n, std::uint64_t s) {
     const auto e = random_angles<double, proper>(n, s);
     soa_batch<T, 9> R(n);
@@ -78,7 +78,7 @@ void register_sequence(const std::string& name, ToRot3 to_rot3_fn, FromRot3 from
   soa_op<T, 4, 3> from_quat;
   from_quat.name = "quat_to_euler_" + name;
   from_quat.sizes = sizes;
-  from_quat.traffic = false;
+  from_quat.floors = false;
   from_quat.make_input = [](std::size_t n, std::uint64_t s) {
     const auto e = random_angles<double, proper>(n, s);
     soa_batch<T, 4> q(n);

@@ -106,8 +106,8 @@ void register_op(const soa_op<T, KI, KO>& op) {
       }));
     }
     for (const std::string& isa : compiled_isas()) {
-      if (op.rigidbatch_prepared) break;  // data not in SoA planes: no plane traffic to compare with
-      if (!op.traffic) break;
+      // Data not in SoA planes has no plane traffic to compare with.
+      if (op.rigidbatch_prepared || !op.floors) break;
       // The floor: the same planes moved with no arithmetic (support/traffic.hpp).
       timed(benchmark::RegisterBenchmark((op.name + "/traffic/" + isa + tail).c_str(),
                                          [op, n, bytes, isa](benchmark::State& state) {
