@@ -329,3 +329,99 @@ def test_chains(rng, dtype):
     close(Jb, np.linalg.inv(ref.adjoint(f64(expected))) @ f64(Js), dtype, scale=16)
     with pytest.raises(ValueError, match="joint"):
         rb.Chain([("revolute", [0, 0, 0, 0, 0, 2])], home)
+
+
+# Tangent-space calculus (right perturbations: X (+) tau = X exp(tau), Y (-) X = log(X^-1 Y)).
+def so3_jr(phi):
+    """Jr(phi) = I - (1 - cos t)/t^2 [phi]x + (t - sin t)/t^3 [phi]x^2 (t > 0 here)."""
+    t = np.linalg.norm(phi, axis=1)[:, None, None]
+    K = np.zeros((len(phi), 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -phi[:, 2], phi[:, 1], -phi[:, 0]
+    K -= np.swapaxes(K, 1, 2)
+    return np.eye(3) - (1 - np.cos(t)) / t**2 * K + (t - np.sin(t)) / t**3 * (K @ K)
+
+
+@covers("so3_right_jacobian", "so3_left_jacobian", "so3_right_jacobian_inv", "so3_left_jacobian_inv")
+def test_so3_jacobians(rng, dtype):
+    phi = random_rotvecs(rng, 200, np.float64, max_angle=3.0)
+    Jr = so3_jr(phi)
+    p = phi.astype(dtype)
+    close(rb.so3_right_jacobian(p), Jr, dtype, scale=8)
+    close(rb.so3_left_jacobian(p), so3_jr(-phi), dtype, scale=8)
+    close(rb.so3_right_jacobian_inv(p), np.linalg.inv(Jr), dtype, scale=64)
+    close(rb.so3_left_jacobian_inv(p), np.linalg.inv(so3_jr(-phi)), dtype, scale=64)
+    # At phi = 0 every one is the identity.
+    zero = np.zeros((1, 3), dtype)
+    for f in (rb.so3_right_jacobian, rb.so3_left_jacobian, rb.so3_right_jacobian_inv, rb.so3_left_jacobian_inv):
+        close(f(zero), np.eye(3)[None], dtype, scale=1)
+
+
+def tangent_twists(rng, n):
+    return np.concatenate([rng.normal(size=(n, 3)) * 3, random_rotvecs(rng, n, np.float64, max_angle=3.0)], axis=1)
+
+
+@covers("se3_right_jacobian", "se3_left_jacobian", "se3_right_jacobian_inv", "se3_left_jacobian_inv")
+def test_se3_jacobians(rng, dtype):
+    xi = tangent_twists(rng, 100)
+    x = xi.astype(dtype)
+    Jr = f64(rb.se3_right_jacobian(x))
+    # The rotation blocks are SO(3)'s, the translation-rotation block Q is zero in the lower left.
+    close(Jr[:, 3:, 3:], so3_jr(xi[:, 3:]), dtype, scale=8)
+    close(Jr[:, :3, :3], so3_jr(xi[:, 3:]), dtype, scale=8)
+    close(Jr[:, 3:, :3], np.zeros((100, 3, 3)), dtype, scale=0)
+    close(rb.se3_left_jacobian(x), rb.se3_right_jacobian(-x), dtype, scale=8)
+    close(f64(rb.se3_right_jacobian_inv(x)) @ Jr, np.broadcast_to(np.eye(6), Jr.shape), dtype, scale=400)
+    close(f64(rb.se3_left_jacobian_inv(x)) @ f64(rb.se3_left_jacobian(x)), np.broadcast_to(np.eye(6), Jr.shape),
+          dtype, scale=400)
+    # Jl = Ad_exp(xi) Jr, and exp(xi + d) ~ exp(xi) exp(Jr d) to first order.
+    close(rb.se3_left_jacobian(x), ref.adjoint(ref.se3_exp(f64(x))) @ Jr, dtype, scale=64)
+    if dtype == np.float64:
+        d = rng.normal(size=(100, 6)) * 1e-6
+        lhs = ref.se3_log(np.linalg.inv(ref.se3_exp(xi)) @ ref.se3_exp(xi + d))
+        close(lhs / 1e-6, ref.mv(Jr, d) / 1e-6, np.float32, scale=1e4)
+
+
+@covers("so3_rplus", "so3_rminus", "so3_between")
+def test_so3_plus_minus_between(rng, dtype):
+    X = SR.from_rotvec(random_rotvecs(rng, 100, np.float64)).as_matrix()
+    Z = SR.from_rotvec(random_rotvecs(rng, 100, np.float64)).as_matrix()
+    tau = random_rotvecs(rng, 100, np.float64, max_angle=1.0)
+    Xd, Zd, td = X.astype(dtype), Z.astype(dtype), tau.astype(dtype)
+    Y = rb.so3_rplus(Xd, td)
+    close(Y, X @ SR.from_rotvec(tau).as_matrix(), dtype, scale=8)
+    close(rb.so3_rminus(Y, Xd), tau, dtype, scale=32)
+    Y2, JX, Jt = rb.run("so3_rplus_jacobians", Xd, td)
+    close(Y2, Y, dtype, scale=0)
+    close(JX, np.swapaxes(SR.from_rotvec(tau).as_matrix(), 1, 2), dtype, scale=8)
+    close(Jt, so3_jr(tau), dtype, scale=8)
+    Xj = (Xd @ Zd) @ SR.from_rotvec(tau * 0.1).as_matrix().astype(dtype)
+    r = rb.so3_between(Zd, Xd, Xj)
+    expected = SR.from_matrix(np.swapaxes(f64(Zd), 1, 2) @ np.swapaxes(f64(Xd), 1, 2) @ f64(Xj)).as_rotvec()
+    close(r, expected, dtype, scale=32)
+    r2, Ji, Jj = rb.run("so3_between", Zd, Xd, Xj)
+    close(r2, r, dtype, scale=0)
+    close(Jj, rb.so3_right_jacobian_inv(r2), dtype, scale=4)
+    # J_i = -Jr^-1(r) Ad_{Rj^-1 Ri}, and Ad of a rotation is the rotation.
+    close(Ji, -f64(Jj) @ (np.swapaxes(f64(Xj), 1, 2) @ f64(Xd)), dtype, scale=16)
+
+
+@covers("se3_rplus", "se3_rminus", "se3_between")
+def test_se3_plus_minus_between(rng, dtype):
+    X, Z = ref.random_poses(rng, 100, np.float64), ref.random_poses(rng, 100, np.float64)
+    tau = tangent_twists(rng, 100) * 0.3
+    Xd, Zd, td = X.astype(dtype), Z.astype(dtype), tau.astype(dtype)
+    Y = rb.se3_rplus(Xd, td)
+    close(Y, f64(Xd) @ ref.se3_exp(f64(td)), dtype, scale=32)
+    close(rb.se3_rminus(Y, Xd), td, dtype, scale=400)
+    Y2, JX, Jt = rb.run("se3_rplus_jacobians", Xd, td)
+    close(Y2, Y, dtype, scale=0)
+    close(JX, ref.adjoint(ref.se3_exp(-f64(td))), dtype, scale=32)
+    close(Jt, rb.se3_right_jacobian(td), dtype, scale=4)
+    Xj = rb.se3_compose(rb.se3_compose(Xd, Zd), rb.se3_exp(td * 0.1))
+    r = rb.se3_between(Zd, Xd, Xj)
+    expected = ref.se3_log(np.linalg.inv(f64(Zd)) @ np.linalg.inv(f64(Xd)) @ f64(Xj))
+    close(r, expected, dtype, scale=400)
+    r2, Ji, Jj = rb.run("se3_between", Zd, Xd, Xj)
+    close(r2, r, dtype, scale=0)
+    close(Jj, rb.se3_right_jacobian_inv(r2), dtype, scale=4)
+    close(Ji, -f64(Jj) @ ref.adjoint(np.linalg.inv(f64(Xj)) @ f64(Xd)), dtype, scale=400)
