@@ -102,9 +102,23 @@ def _finish_pose_rows(items, out_args):
             arr[:, 3, 3] = 1
 
 
-def call(name, ops, values, out=None, scalar_first=False):
+def _outputs(op):
+    return sum(1 for a in op["arguments"] if a[3] == "out")
+
+
+def _has_jacobian_form(ops):
+    """One name with a form that returns more (its Jacobians) from the same inputs: se3_between,
+    so3_rplus, ..."""
+    return len({_outputs(o) for o in ops}) > 1
+
+
+def call(name, ops, values, out=None, scalar_first=False, jacobians=None):
     """Runs the first operation of `ops` whose argument shapes fit `values` (the non-output arguments
-    in parameter order). Returns the output array, or the tuple of them."""
+    in parameter order). Returns the output array, or the tuple of them. jacobians (for names with
+    a form that also returns Jacobians): True takes that form, False the other."""
+    if jacobians is not None:
+        want = (max if jacobians else min)(_outputs(o) for o in ops)
+        ops = [o for o in ops if _outputs(o) == want]
     dtype = dtype_hint(values)
     arrays = [as_array(v, dtype) for v in values]
     first_failure = None
@@ -162,7 +176,15 @@ def _docstring(function, ops):
     ]
     if quats:
         lines.append("scalar_first=False: quaternions are x y z w (scipy's order); True: w x y z.")
+    if _has_jacobian_form(ops):
+        full = max(ops, key=_outputs)
+        extra = [a[0] for a in full["arguments"] if a[3] == "out"][len(out_names(op)):]
+        lines.append(f"jacobians=True also returns {', '.join(extra)} ({full['entry']}).")
     return "\n".join(lines)
+
+
+def out_names(op):
+    return [a[0] for a in op["arguments"] if a[3] == "out"]
 
 
 def make_function(function, ops):
@@ -175,8 +197,12 @@ def make_function(function, ops):
     names = ", ".join(params)
     keywords = "out=None, scalar_first=False" if quats else "out=None"
     order = "scalar_first" if quats else "False"
+    jacobians = "None"
+    if _has_jacobian_form(ops):
+        keywords += ", jacobians=False"
+        jacobians = "bool(jacobians)"
     source = (f"def {function}({names}, *, {keywords}):\n"
-              f"    return _call(_name, _ops, [{names}], out, {order})\n")
+              f"    return _call(_name, _ops, [{names}], out, {order}, {jacobians})\n")
     namespace = {"_call": call, "_name": f"rigidbatch.{function}", "_ops": ops}
     exec(source, namespace)  # noqa: S102 - source built from identifiers only
     wrapper = namespace[function]
