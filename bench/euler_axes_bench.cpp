@@ -3,7 +3,6 @@
 // template as its canonical x-y-z or x-y-x form, so these rows show that no sequence is slower
 // than another; the Eigen comparison, the traffic floor and the 4 Mi size are those of the xyz
 // and zyx rows (bench/euler_bench.cpp), which have the same planes and the same loop.
-#include <random>
 
 #include "rigidbatch/euler_sequences.hpp"
 #include "rigidbatch/reference/euler.hpp"
@@ -14,21 +13,6 @@
 namespace rigidbatch::bench {
 namespace {
 
-// Outer angles in [-3.1, 3.1], middle 0.02 away from lock (Tait-Bryan [-1.55, 1.55], proper
-// [0.02, 3.12]): no angle within rounding of +-pi or of lock, where equally right answers differ
-// and the result check would flag them.
-template <class T, bool proper>
-soa_batch<T, 3> random_angles(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 g(seed);
-  std::uniform_real_distribution<double> outer(-3.1, 3.1), middle(proper ? 0.02 : -1.55, proper ? 3.12 : 1.55);
-  soa_batch<T, 3> e(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    e(i, 0) = static_cast<T>(outer(g));
-    e(i, 1) = static_cast<T>(middle(g));
-    e(i, 2) = static_cast<T>(outer(g));
-  }
-  return e;
-}
 
 template <int A1, int A2, int A3, class T, class ToRot3, class FromRot3, class ToQuat, class FromQuat>
 void register_sequence(const std::string& name, ToRot3 to_rot3_fn, FromRot3 from_rot3_fn, ToQuat to_quat_fn,
@@ -40,7 +24,7 @@ void register_sequence(const std::string& name, ToRot3 to_rot3_fn, FromRot3 from
   to_rot3.name = "euler_" + name + "_to_rot3";
   to_rot3.sizes = sizes;
   to_rot3.floors = false;
-  to_rot3.make_input = [](std::size_t n, std::uint64_t s) { return random_angles<T, proper>(n, s); };
+  to_rot3.make_input = [](std::size_t n, std::uint64_t s) { return random_euler_angles<T>(n, s, proper); };
   to_rot3.rigidbatch = [to_rot3_fn](const auto& in, auto& out) { to_rot3_fn(in, out); };
   to_rot3.reference = [](const auto& in, auto& out) {
     for (std::size_t i = 0; i < in.size(); ++i) put_mat3(out, i, reference::euler_axes_to_rot3<A1, A2, A3, T>(vec3_at(in, i)));
@@ -51,7 +35,7 @@ void register_sequence(const std::string& name, ToRot3 to_rot3_fn, FromRot3 from
   to_quat.name = "euler_" + name + "_to_quat";
   to_quat.sizes = sizes;
   to_quat.floors = false;
-  to_quat.make_input = [](std::size_t n, std::uint64_t s) { return random_angles<T, proper>(n, s); };
+  to_quat.make_input = [](std::size_t n, std::uint64_t s) { return random_euler_angles<T>(n, s, proper); };
   to_quat.rigidbatch = [to_quat_fn](const auto& in, auto& out) { to_quat_fn(in, out); };
   to_quat.reference = [](const auto& in, auto& out) {
     for (std::size_t i = 0; i < in.size(); ++i) put_vec4(out, i, reference::euler_axes_to_quat<A1, A2, A3, T>(vec3_at(in, i)));
@@ -63,7 +47,7 @@ void register_sequence(const std::string& name, ToRot3 to_rot3_fn, FromRot3 from
   from_rot3.sizes = sizes;
   from_rot3.floors = false;
   from_rot3.make_input = [](std::size_t n, std::uint64_t s) {
-    const auto e = random_angles<double, proper>(n, s);
+    const auto e = random_euler_angles<double>(n, s, proper);
     soa_batch<T, 9> R(n);
     for (std::size_t i = 0; i < n; ++i)
       put_mat3(R, i, reference::euler_axes_to_rot3<A1, A2, A3, double>(vec3_at(e, i)).template cast<T>().eval());
@@ -80,7 +64,7 @@ void register_sequence(const std::string& name, ToRot3 to_rot3_fn, FromRot3 from
   from_quat.sizes = sizes;
   from_quat.floors = false;
   from_quat.make_input = [](std::size_t n, std::uint64_t s) {
-    const auto e = random_angles<double, proper>(n, s);
+    const auto e = random_euler_angles<double>(n, s, proper);
     soa_batch<T, 4> q(n);
     for (std::size_t i = 0; i < n; ++i)
       put_vec4(q, i, reference::euler_axes_to_quat<A1, A2, A3, double>(vec3_at(e, i)).template cast<T>().eval());

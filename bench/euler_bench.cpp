@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
-#include <random>
 #include <vector>
 
 #include "rigidbatch/euler.hpp"
@@ -16,22 +15,6 @@
 
 namespace rigidbatch::bench {
 namespace {
-
-
-// Outer angles in [-3.1, 3.1], middle in [-1.55, 1.55]: no angle within rounding of +-pi or of
-// gimbal lock, where equally right answers differ and the result check would flag them.
-template <class T>
-soa_batch<T, 3> random_angles(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 g(seed);
-  std::uniform_real_distribution<double> outer(-3.1, 3.1), middle(-1.55, 1.55);
-  soa_batch<T, 3> e(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    e(i, 0) = static_cast<T>(outer(g));
-    e(i, 1) = static_cast<T>(middle(g));
-    e(i, 2) = static_cast<T>(outer(g));
-  }
-  return e;
-}
 
 // Eigen's eulerAngles returns the first angle in [0, pi]; ours have the middle one in
 // [-pi/2, pi/2]. The other triple of the same rotation: (a + pi, pi - b, c + pi), wrapped.
@@ -87,7 +70,7 @@ void register_convention() {
 
   soa_op<T, 3, 9> to_rot3;
   to_rot3.name = prefix + "_to_rot3";
-  to_rot3.make_input = [](std::size_t n, std::uint64_t s) { return random_angles<T>(n, s); };
+  to_rot3.make_input = [](std::size_t n, std::uint64_t s) { return random_euler_angles<T>(n, s); };
   to_rot3.rigidbatch = [](const auto& in, auto& out) { C::template to_rot3<T>(in, out); };
   to_rot3.reference = [](const auto& in, auto& out) {
     for (std::size_t i = 0; i < in.size(); ++i) put_mat3(out, i, C::template ref_to_rot3<T>(vec3_at(in, i)));
@@ -101,7 +84,7 @@ void register_convention() {
 
   soa_op<T, 3, 4> to_quat;
   to_quat.name = prefix + "_to_quat";
-  to_quat.make_input = [](std::size_t n, std::uint64_t s) { return random_angles<T>(n, s); };
+  to_quat.make_input = [](std::size_t n, std::uint64_t s) { return random_euler_angles<T>(n, s); };
   to_quat.rigidbatch = [](const auto& in, auto& out) { C::template to_quat<T>(in, out); };
   to_quat.reference = [](const auto& in, auto& out) {
     for (std::size_t i = 0; i < in.size(); ++i) put_vec4(out, i, C::template ref_to_quat<T>(vec3_at(in, i)));
@@ -116,7 +99,7 @@ void register_convention() {
   soa_op<T, 9, 3> from_rot3;
   from_rot3.name = std::string("rot3_to_euler_") + C::name;
   from_rot3.make_input = [](std::size_t n, std::uint64_t s) {
-    const auto e = random_angles<double>(n, s);
+    const auto e = random_euler_angles<double>(n, s);
     soa_batch<T, 9> R(n);
     for (std::size_t i = 0; i < n; ++i) put_mat3(R, i, C::template ref_to_rot3<double>(vec3_at(e, i)).template cast<T>().eval());
     return R;
@@ -137,7 +120,7 @@ void register_convention() {
   soa_op<T, 4, 3> from_quat;
   from_quat.name = std::string("quat_to_euler_") + C::name;
   from_quat.make_input = [](std::size_t n, std::uint64_t s) {
-    const auto e = random_angles<double>(n, s);
+    const auto e = random_euler_angles<double>(n, s);
     soa_batch<T, 4> q(n);
     for (std::size_t i = 0; i < n; ++i) put_vec4(q, i, C::template ref_to_quat<double>(vec3_at(e, i)).template cast<T>().eval());
     return q;

@@ -1,16 +1,20 @@
-// Euler-angle batch kernels (xyz and zyx, to and from matrices and quaternions) against the
-// long-double reference, on every ISA this CPU has.
+// The Euler-angle kernels of all twelve axis sequences (xyz and zyx of rigidbatch/euler.hpp, the
+// ten of rigidbatch/euler_sequences.hpp; to and from matrices and quaternions) against the
+// long-double reference, on every ISA this CPU has; the round trips angles -> R -> angles -> R;
+// and every sequence against matrices multiplied out here from elementary rotations, intrinsic
+// and (through reversed_angles) extrinsic, as scipy names them.
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cstring>
-#include <type_traits>
-#include <limits>
 #include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <type_traits>
 #include <vector>
 
-#include "rigidbatch/error.hpp"
 #include "rigidbatch/euler.hpp"
+#include "rigidbatch/euler_sequences.hpp"
 #include "rigidbatch/quat.hpp"
 #include "support/coverage.hpp"
 #include "support/op_check.hpp"
@@ -30,64 +34,104 @@ RIGIDBATCH_INSTANTIATE_FOR_EVERY_ISA(Euler);
 // max(1, |angle|): the DESIGN.md §4 bound.
 template <class T> constexpr ld bound = unit_bound<T>();
 
-// Both conventions behind one interface, so every check runs for each.
-struct xyz_convention {
-  static constexpr const char* name = "xyz";
-  template <class A, class R> static void to_rot3(const A& a, R& r) { euler_xyz_to_rot3(a, r); }
-  template <class R, class A> static void from_rot3(const R& r, A& a) { rot3_to_euler_xyz(r, a); }
-  template <class A, class Q> static void to_quat(const A& a, Q& q) { euler_xyz_to_quat(a, q); }
-  template <class Q, class A> static void from_quat(const Q& q, A& a) { quat_to_euler_xyz(q, a); }
-  static M3 ref_to_rot3(const V3& e) { return ref::euler_xyz_to_rot3(e); }
-  static Q4 ref_to_quat(const V3& e) { return ref::euler_xyz_to_quat(e); }
-  static V3 ref_from_rot3(const M3& R) { return ref::rot3_to_euler_xyz(R); }
-  static V3 ref_from_quat(const Q4& q) { return ref::quat_to_euler_xyz(q); }
-  // Lock at middle = +-pi/2: the entries that vanish, and the one that becomes -+1 (index, sign).
-  static constexpr int zero_entries[4] = {0, 1, 5, 8};
-  static constexpr int unit_entry = 2, unit_sign = 1;
-  // A quaternion exactly at lock for middle = +pi/2 (sign 1) or -pi/2 (sign -1), from free w, x.
-  template <class T> static std::array<T, 4> locked_quat(T w, T x, int sign) {
-    return {w, x, T(sign) * w, T(sign) * x};  // (w - y, x - z) = 0 or (w + y, x + z) = 0
-  }
-};
-struct zyx_convention {
-  static constexpr const char* name = "zyx";
-  template <class A, class R> static void to_rot3(const A& a, R& r) { euler_zyx_to_rot3(a, r); }
-  template <class R, class A> static void from_rot3(const R& r, A& a) { rot3_to_euler_zyx(r, a); }
-  template <class A, class Q> static void to_quat(const A& a, Q& q) { euler_zyx_to_quat(a, q); }
-  template <class Q, class A> static void from_quat(const Q& q, A& a) { quat_to_euler_zyx(q, a); }
-  static M3 ref_to_rot3(const V3& e) { return ref::euler_zyx_to_rot3(e); }
-  static Q4 ref_to_quat(const V3& e) { return ref::euler_zyx_to_quat(e); }
-  static V3 ref_from_rot3(const M3& R) { return ref::rot3_to_euler_zyx(R); }
-  static V3 ref_from_quat(const Q4& q) { return ref::quat_to_euler_zyx(q); }
-  static constexpr int zero_entries[4] = {0, 3, 7, 8};
-  static constexpr int unit_entry = 6, unit_sign = -1;
-  template <class T> static std::array<T, 4> locked_quat(T w, T z, int sign) {
-    return {w, T(-sign) * z, T(sign) * w, z};  // (w - y, z + x) = 0 or (w + y, z - x) = 0
-  }
+// What a sequence (a1, a2, a3) is, independently of its functions: i, j, k as in the reference.
+template <int A1, int A2, int A3>
+struct axes {
+  static constexpr int a1 = A1, a2 = A2, a3 = A3;
+  static constexpr bool proper = A1 == A3;
+  static constexpr int i = A1, j = A2, k = 3 - A1 - A2;
+  static constexpr int eps = (j - i + 3) % 3 == 1 ? 1 : -1;
+  static M3 ref_to_rot3(const V3& e) { return ref::euler_axes_to_rot3<A1, A2, A3>(e); }
+  static Q4 ref_to_quat(const V3& e) { return ref::euler_axes_to_quat<A1, A2, A3>(e); }
+  static V3 ref_from_rot3(const M3& R) { return ref::rot3_to_euler_axes<A1, A2, A3>(R); }
+  static V3 ref_from_quat(const Q4& q) { return ref::quat_to_euler_axes<A1, A2, A3>(q); }
+  // The middle angle's range, and the lock angles at its ends (Tait-Bryan) or ends (proper).
+  static constexpr ld middle_lo = proper ? 0 : -pi_ld / 2, middle_hi = proper ? pi_ld : pi_ld / 2;
+  // cos(middle) (Tait-Bryan) or sin(middle) (proper): what the outer angles' condition is 1 over.
+  static ld lock_distance(ld middle) { return proper ? std::sin(middle) : std::cos(middle); }
+  // xyz and zyx, the sequences with entry points of their own since before the other ten, keep
+  // their random inputs at the driver's largest size too (threads, streaming stores).
+  static constexpr bool largest_size = (A1 == 0 && A2 == 1 && A3 == 2) || (A1 == 2 && A2 == 1 && A3 == 0);
 };
 
-// Random angles: outer in [-pi, pi], middle in [-pi/2, pi/2] (or all three in [-lim, lim]).
-inline std::vector<V3> random_angles(std::size_t n, std::uint64_t seed, ld lim = 0) {
+// One struct per sequence with its four public functions; xyz and zyx are the existing ones.
+#define EULER_SEQUENCE_FUNCTIONS(n, A1, A2, A3)                                                              \
+  struct seq_##n : axes<A1, A2, A3> {                                                                       \
+    static constexpr const char* name = #n;                                                                 \
+    template <class A, class R> static void to_rot3(const A& a, R& r) { euler_##n##_to_rot3(a, r); }         \
+    template <class R, class A> static void from_rot3(const R& r, A& a) { rot3_to_euler_##n(r, a); }         \
+    template <class A, class Q> static void to_quat(const A& a, Q& q) { euler_##n##_to_quat(a, q); }         \
+    template <class Q, class A> static void from_quat(const Q& q, A& a) { quat_to_euler_##n(q, a); }         \
+  };
+EULER_SEQUENCE_FUNCTIONS(xyz, 0, 1, 2)
+EULER_SEQUENCE_FUNCTIONS(zyx, 2, 1, 0)
+#define RB_EULER_SEQUENCE EULER_SEQUENCE_FUNCTIONS
+#include "rigidbatch/euler_sequences.def"
+#undef RB_EULER_SEQUENCE
+
+// f(seq_...{}) for all twelve sequences.
+template <class F>
+void for_each_sequence(F f) {
+  f(seq_xyz{});
+  f(seq_zyx{});
+#define RB_EULER_SEQUENCE(n, A1, A2, A3) f(seq_##n{});
+#include "rigidbatch/euler_sequences.def"
+#undef RB_EULER_SEQUENCE
+}
+
+// Every sequence's entry "<prefix><name><suffix>", for RIGIDBATCH_COVERS-like registration.
+std::vector<std::string> entries(const std::string& prefix, const std::string& suffix) {
+  std::vector<std::string> out;
+  for_each_sequence([&](auto s) { out.push_back(prefix + decltype(s)::name + suffix); });
+  return out;
+}
+#define EULER_COVERS(Test, ...) \
+  static const coverage_registrar RIGIDBATCH_COVERS_CAT(covers_Euler_##Test, __LINE__)("Euler", #Test, __VA_ARGS__)
+
+// Random sizes per sequence: every driver path below the largest size (registers, tail, several
+// chunks), and for xyz and zyx the largest size too; twelve times 100003 would cost a minute.
+inline const std::size_t random_size = std::min<std::size_t>(large_odd_size, 20011);
+template <class S, class T>
+std::vector<std::size_t> sizes(const std::string& isa) {
+  if (S::largest_size) return driver_sizes<T>(isa);
+  const std::size_t w = register_width<T>(isa);
+  return {0, 1, w - 1, w, w + 1, 3 * w + 5, random_size};
+}
+template <class S>
+std::size_t random_count() {
+  return S::largest_size ? large_odd_size : random_size;
+}
+
+// Random angles: outer in [-pi, pi], middle over its range (or all three in [-lim, lim]).
+template <class S>
+std::vector<V3> random_angles(std::size_t n, std::uint64_t seed, ld lim = 0, ld margin = 0) {
   Random r(seed);
   std::vector<V3> out(n);
   for (auto& e : out)
     e = lim > 0 ? V3(r.uniform(-lim, lim), r.uniform(-lim, lim), r.uniform(-lim, lim))
-                : V3(r.uniform(-pi_ld, pi_ld), r.uniform(-pi_ld / 2, pi_ld / 2), r.uniform(-pi_ld, pi_ld));
+                : V3(r.uniform(-pi_ld, pi_ld), r.uniform(S::middle_lo + margin, S::middle_hi - margin), r.uniform(-pi_ld, pi_ld));
   return out;
 }
 
-// Middle angle at and within 1e-9 ... 1e-3 of +-pi/2, outer angles random.
-inline std::vector<V3> near_lock_angles(std::uint64_t seed) {
+// Middle angle at and within 1e-9 ... 1e-3 of either lock, outer angles random; then the
+// identity and outer angles of exactly +-pi.
+template <class S>
+std::vector<V3> edge_angles(std::uint64_t seed) {
   Random r(seed);
   std::vector<V3> out;
   for (ld d : {ld(0), 1e-9L, 1e-8L, 1e-7L, 3e-7L, 1e-6L, 1e-5L, 1e-4L, 1e-3L})
-    for (int sign : {1, -1})
-      for (int i = 0; i < 8; ++i) out.emplace_back(r.uniform(-pi_ld, pi_ld), sign * (pi_ld / 2 - d), r.uniform(-pi_ld, pi_ld));
+    for (ld lock : {S::middle_lo, S::middle_hi})
+      for (int n = 0; n < 8; ++n) out.emplace_back(r.uniform(-pi_ld, pi_ld), lock == S::middle_lo ? lock + d : lock - d, r.uniform(-pi_ld, pi_ld));
+  const ld mid = (S::middle_lo + S::middle_hi) / 2 + ld(0.25);
+  out.emplace_back(0, 0, 0);
+  for (ld a : {pi_ld, -pi_ld})
+    for (ld c : {pi_ld, -pi_ld, ld(0), ld(1)}) {
+      out.emplace_back(a, mid, c);
+      out.emplace_back(c, mid, a);
+    }
   return out;
 }
 
-// Max over elements of |a - b| per angle, outer angles modulo 2 pi, relative to max(1, |b|),
-// divided by `cond(i)` (1 where the comparison is well-conditioned).
 template <class T, class Want, class Cond>
 worst_case compare_angles(const vec3_batch<T>& got, Want want, Cond cond) {
   worst_case w;
@@ -102,163 +146,199 @@ worst_case compare_angles(const vec3_batch<T>& got, Want want, Cond cond) {
   return w;
 }
 
-template <class T>
+// The documented ranges: outer angles in (-pi, pi] (never -pi), middle in the sequence's range.
+template <class S, class T>
 void expect_in_range(const vec3_batch<T>& e, const std::string& what) {
-  const ld slack = 1 + 2 * ld(std::numeric_limits<T>::epsilon());
+  const T pi = static_cast<T>(pi_ld);
+  const T lo = static_cast<T>(S::middle_lo), hi = static_cast<T>(S::middle_hi);
+  std::size_t bad = 0;
   for (std::size_t i = 0; i < e.size(); ++i) {
-    EXPECT_LE(std::fabs(e(i, 0)), pi_ld * slack) << what << " first angle at " << i;
-    EXPECT_LE(std::fabs(e(i, 1)), pi_ld / 2 * slack) << what << " middle angle at " << i;
-    EXPECT_LE(std::fabs(e(i, 2)), pi_ld * slack) << what << " last angle at " << i;
+    const bool ok = e(i, 0) > -pi && e(i, 0) <= pi && e(i, 2) > -pi && e(i, 2) <= pi && e(i, 1) >= lo && e(i, 1) <= hi;
+    if (!ok && bad++ < 3)
+      ADD_FAILURE() << what << ": element " << i << " angles (" << e(i, 0) << ", " << e(i, 1) << ", " << e(i, 2)
+                    << ") out of range";
   }
 }
 
 // ---- angles -> matrix, quaternion ----------------------------------------------------------
 
-template <class C, class T>
+template <class S, class T>
 void check_to_rot3_and_quat(const std::string& isa) {
-  auto rot_kernel = [](const auto& in, auto& out) { C::to_rot3(in, out); };
-  auto rot_ref = [](const values<3>& v) { return values_of(C::ref_to_rot3(vec3_of(v))); };
-  auto quat_kernel = [](const auto& in, auto& out) { C::to_quat(in, out); };
-  auto quat_ref = [](const values<3>& v) { return values_of(C::ref_to_quat(vec3_of(v))); };
-  const auto random = to_batch<T>(random_angles(large_odd_size, 1, pi_ld));
-  expect_matches_reference_at_driver_sizes<T, 9>(isa, random, rot_kernel, rot_ref, unit_scale{}, bound<T>);
-  expect_matches_reference_at_driver_sizes<T, 4>(isa, random, quat_kernel, quat_ref, unit_scale{}, bound<T>);
-  // Far outside [-pi, pi]: the reference sees the same rounded angles, so the bound is the same.
-  const auto far = concat(to_batch<T>(random_angles(5000, 2, 100)), to_batch<T>(near_lock_angles(3)));
-  expect_matches_reference<T, 9>(std::string(C::name) + " far and near lock", far, rot_kernel, rot_ref, unit_scale{}, bound<T>);
-  expect_matches_reference<T, 4>(std::string(C::name) + " far and near lock", far, quat_kernel, quat_ref, unit_scale{}, bound<T>);
+  auto rot_kernel = [](const auto& in, auto& out) { S::to_rot3(in, out); };
+  auto rot_ref = [](const values<3>& v) { return values_of(S::ref_to_rot3(vec3_of(v))); };
+  auto quat_kernel = [](const auto& in, auto& out) { S::to_quat(in, out); };
+  auto quat_ref = [](const values<3>& v) { return values_of(S::ref_to_quat(vec3_of(v))); };
+  const std::string name = S::name;
+  const auto random = to_batch<T>(random_angles<S>(random_count<S>(), 1, pi_ld));
+  for (std::size_t n : sizes<S, T>(isa)) {
+    expect_matches_reference<T, 9>(name + " R, size " + std::to_string(n), prefix(random, n), rot_kernel, rot_ref, unit_scale{}, bound<T>);
+    expect_matches_reference<T, 4>(name + " q, size " + std::to_string(n), prefix(random, n), quat_kernel, quat_ref, unit_scale{}, bound<T>);
+  }
+  const auto far = concat(to_batch<T>(random_angles<S>(2000, 2, 100)), to_batch<T>(edge_angles<S>(3)));
+  expect_matches_reference<T, 9>(name + " R far, near lock, edges", far, rot_kernel, rot_ref, unit_scale{}, bound<T>);
+  expect_matches_reference<T, 4>(name + " q far, near lock, edges", far, quat_kernel, quat_ref, unit_scale{}, bound<T>);
   expect_nonfinite_isolated<T, 9>(prefix(random, 100), rot_kernel, rot_ref, unit_scale{}, bound<T>, poison_spread::whole_output);
   expect_nonfinite_isolated<T, 4>(prefix(random, 100), quat_kernel, quat_ref, unit_scale{}, bound<T>, poison_spread::whole_output);
 }
-RIGIDBATCH_COVERS(Euler, ToRot3AndQuatMatchReference, "euler_xyz_to_rot3", "euler_zyx_to_rot3", "euler_xyz_to_quat", "euler_zyx_to_quat");
+EULER_COVERS(ToRot3AndQuatMatchReference, [] {
+  auto a = entries("euler_", "_to_rot3"), b = entries("euler_", "_to_quat");
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}());
 TEST_P(Euler, ToRot3AndQuatMatchReference) {
-  check_to_rot3_and_quat<xyz_convention, float>(GetParam());
-  check_to_rot3_and_quat<xyz_convention, double>(GetParam());
-  check_to_rot3_and_quat<zyx_convention, float>(GetParam());
-  check_to_rot3_and_quat<zyx_convention, double>(GetParam());
+  for_each_sequence([&](auto s) {
+    check_to_rot3_and_quat<decltype(s), float>(GetParam());
+    check_to_rot3_and_quat<decltype(s), double>(GetParam());
+  });
 }
 
 // ---- matrix -> angles ----------------------------------------------------------------------
 
-// Matrices exactly at lock: the entries that vanish there are exactly 0, the other one +-1.
-template <class C, class T>
+// Matrices exactly at lock, both locks: the entries that vanish there exactly 0, the one that
+// becomes +-1 exactly that (Tait-Bryan: R_ii, R_ij, R_jk, R_kk vanish, R_ik = eps sin(middle);
+// proper: R_ij, R_ik, R_ji, R_ki vanish, R_ii = cos(middle)).
+template <class S, class T>
 rot3_batch<T> exactly_locked_rotations(std::uint64_t seed) {
+  constexpr int i = S::i, j = S::j, k = S::k;
   Random r(seed);
   std::vector<M3> Rs;
-  for (int sign : {1, -1})
-    for (int i = 0; i < 16; ++i) {
-      M3 R = C::ref_to_rot3(V3(r.uniform(-pi_ld, pi_ld), sign * pi_ld / 2, r.uniform(-pi_ld, pi_ld)));
-      for (int k : C::zero_entries) R(k / 3, k % 3) = 0;
-      R(C::unit_entry / 3, C::unit_entry % 3) = C::unit_sign * sign;
+  for (ld lock : {S::middle_lo, S::middle_hi})
+    for (int n = 0; n < 16; ++n) {
+      M3 R = S::ref_to_rot3(V3(r.uniform(-pi_ld, pi_ld), lock, r.uniform(-pi_ld, pi_ld)));
+      if constexpr (!S::proper) {
+        const std::pair<int, int> zeros[4] = {{i, i}, {i, j}, {j, k}, {k, k}};
+        for (const auto& [a, b] : zeros) R(a, b) = 0;
+        R(i, k) = S::eps * (lock > 0 ? 1 : -1);
+      } else {
+        const std::pair<int, int> zeros[4] = {{i, j}, {i, k}, {j, i}, {k, i}};
+        for (const auto& [a, b] : zeros) R(a, b) = 0;
+        R(i, i) = lock > 0 ? -1 : 1;
+      }
       Rs.push_back(R);
     }
   return to_batch<T>(Rs);
 }
 
-template <class C, class T>
+template <class S, class T>
 void check_from_rot3(const std::string& isa) {
   std::vector<M3> Rs;
-  for (const V3& e : random_angles(large_odd_size, 4)) Rs.push_back(C::ref_to_rot3(e));
+  for (const V3& e : random_angles<S>(random_count<S>(), 4)) Rs.push_back(S::ref_to_rot3(e));
   const auto random = to_batch<T>(Rs);
   std::vector<M3> edge = edge_rotations();
-  for (const V3& e : near_lock_angles(5)) edge.push_back(C::ref_to_rot3(e));
-  const auto edges = concat(to_batch<T>(edge), exactly_locked_rotations<C, T>(6));
+  for (const V3& e : edge_angles<S>(5)) edge.push_back(S::ref_to_rot3(e));
+  const auto edges = concat(to_batch<T>(edge), exactly_locked_rotations<S, T>(6));
 
   for (const auto* in : {&random, &edges}) {
     const bool is_random = in == &random;
-    for (std::size_t n : is_random ? driver_sizes<T>(isa) : std::vector<std::size_t>{in->size()}) {
+    for (std::size_t n : is_random ? sizes<S, T>(isa) : std::vector<std::size_t>{in->size()}) {
       const auto R = prefix(*in, n);
       vec3_batch<T> e(n);
-      C::from_rot3(R, e);
-      const std::string what = std::string(C::name) + (is_random ? " random, size " + std::to_string(n) : " edges");
-      // Rebuilding R from the angles: well-conditioned everywhere, lock included. Two
-      // conversions and the input's rounding: a few units of the bound.
+      S::from_rot3(R, e);
+      const std::string what = std::string(S::name) + (is_random ? " random, size " + std::to_string(n) : " edges");
+      // Rebuilding R from the angles: well-conditioned everywhere, lock included.
       ld rebuild = 0;
       for (std::size_t i = 0; i < n; ++i)
-        rebuild = std::max(rebuild, (C::ref_to_rot3(vec3_of(element(e, i))) - mat3_of(element(R, i))).cwiseAbs().maxCoeff());
+        rebuild = std::max(rebuild, (S::ref_to_rot3(vec3_of(element(e, i))) - mat3_of(element(R, i))).cwiseAbs().maxCoeff());
       log_accuracy<T>(what + " rebuilt R", rebuild);
       EXPECT_LE(rebuild, 4 * bound<T>) << what << ": rebuilt R";
-      // The angles themselves: the outer ones move by (departure of the rounded R from SO(3)) /
-      // cos(middle) between equally valid formulas, so that comparison is scaled by
-      // max(1, 1/cos(middle)), the outer angles' condition number; the middle angle is not.
-      // At exact lock both sides use the documented split.
+      // The angles against the reference's, the outer ones scaled by their condition number
+      // max(1, 1 / lock_distance(middle)) (as in euler_test.cpp).
       const worst_case w = compare_angles(
-          e, [&](std::size_t i) { return C::ref_from_rot3(mat3_of(element(R, i))); },
+          e, [&](std::size_t i) { return S::ref_from_rot3(mat3_of(element(R, i))); },
           [&](std::size_t i) {
-            const ld c = std::cos(C::ref_from_rot3(mat3_of(element(R, i)))(1));
-            return std::max(ld(1), 1 / std::max(c, ld(1e-30)));
+            const ld d = S::lock_distance(S::ref_from_rot3(mat3_of(element(R, i)))(1));
+            return std::max(ld(1), 1 / std::max(d, ld(1e-30)));
           });
       log_accuracy<T>(what + " angles from R", w.error);
       EXPECT_LE(w.error, bound<T>) << what << ": " << w.describe();
-      expect_in_range(e, what);
+      expect_in_range<S>(e, what);
     }
   }
-  // At exact lock the last angle is exactly 0.
-  const auto locked = exactly_locked_rotations<C, T>(7);
+  // At exact lock the last angle is exactly 0, and the middle one at the lock to rounding.
+  const auto locked = exactly_locked_rotations<S, T>(7);
   vec3_batch<T> e(locked.size());
-  C::from_rot3(locked, e);
-  for (std::size_t i = 0; i < e.size(); ++i) EXPECT_EQ(e(i, 2), T(0)) << C::name << " locked element " << i;
+  S::from_rot3(locked, e);
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    EXPECT_EQ(e(i, 2), T(0)) << S::name << " locked element " << i;
+    EXPECT_NEAR(e(i, 1), static_cast<T>(i < e.size() / 2 ? S::middle_lo : S::middle_hi), 4 * std::numeric_limits<T>::epsilon())
+        << S::name << " locked element " << i;
+  }
 
-  auto kernel = [](const auto& x, auto& out) { C::from_rot3(x, out); };
-  auto reference = [](const values<9>& v) { return values_of(C::ref_from_rot3(mat3_of(v))); };
+  auto kernel = [](const auto& x, auto& out) { S::from_rot3(x, out); };
+  auto reference = [](const values<9>& v) { return values_of(S::ref_from_rot3(mat3_of(v))); };
   expect_nonfinite_isolated<T, 3>(prefix(random, 100), kernel, reference, [](const values<3>&) { return ld(1e3); },
                                   bound<T>, poison_spread::whole_output);
 }
-RIGIDBATCH_COVERS(Euler, FromRot3RebuildsAndMatchesReference, "rot3_to_euler_xyz", "rot3_to_euler_zyx");
+EULER_COVERS(FromRot3RebuildsAndMatchesReference, entries("rot3_to_euler_", ""));
 TEST_P(Euler, FromRot3RebuildsAndMatchesReference) {
-  check_from_rot3<xyz_convention, float>(GetParam());
-  check_from_rot3<xyz_convention, double>(GetParam());
-  check_from_rot3<zyx_convention, float>(GetParam());
-  check_from_rot3<zyx_convention, double>(GetParam());
+  for_each_sequence([&](auto s) {
+    check_from_rot3<decltype(s), float>(GetParam());
+    check_from_rot3<decltype(s), double>(GetParam());
+  });
 }
 
 // ---- quaternion -> angles ------------------------------------------------------------------
 
-template <class C, class T>
+// Quaternions exactly at either lock, from two free components a, b: Tait-Bryan
+// q_j = +-w, q_k = +-eps q_i (one of the pairs (w -+ q_j, q_i -+ eps q_k) zero); proper
+// q_j = q_k = 0 (middle 0) or w = q_i = 0 (middle pi).
+template <class S, class T>
 quat_batch<T> exactly_locked_quats(std::uint64_t seed) {
   Random r(seed);
   quat_batch<T> q(64);
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const auto v = C::template locked_quat<T>(T(r.uniform(-2, 2)), T(r.uniform(-2, 2)), i % 2 ? 1 : -1);
-    for (int k = 0; k < 4; ++k) q(i, k) = v[k];
+  for (std::size_t n = 0; n < q.size(); ++n) {
+    const T a = T(r.uniform(-2, 2)), b = T(r.uniform(-2, 2));
+    const bool hi = n >= q.size() / 2;
+    T c[4] = {0, 0, 0, 0};
+    if constexpr (!S::proper) {
+      const T sign = hi ? 1 : -1;
+      c[0] = a;
+      c[1 + S::i] = b;
+      c[1 + S::j] = sign * a;
+      c[1 + S::k] = sign * T(S::eps) * b;
+    } else if (!hi) {
+      c[0] = a;
+      c[1 + S::i] = b;
+    } else {
+      c[1 + S::j] = a;
+      c[1 + S::k] = b;
+    }
+    for (int k = 0; k < 4; ++k) q(n, k) = c[k];
   }
   return q;
 }
 
-template <class C, class T>
+template <class S, class T>
 void check_from_quat(const std::string& isa) {
-  std::vector<Q4> qs = random_unit_quaternions(large_odd_size, 8);
-  const auto random = to_batch<T>(qs);
+  const auto random = to_batch<T>(random_unit_quaternions(random_count<S>(), 8));
   std::vector<Q4> edge = edge_quaternions();
-  for (const Q4& q : scaled_quaternions(2000, 9)) edge.push_back(q);
-  for (const V3& e : near_lock_angles(10)) {
-    edge.push_back(C::ref_to_quat(e));
-    edge.push_back(-C::ref_to_quat(e) * ld(7));
+  for (const Q4& q : scaled_quaternions(500, 9)) edge.push_back(q);
+  for (const V3& e : edge_angles<S>(10)) {
+    edge.push_back(S::ref_to_quat(e));
+    edge.push_back(-S::ref_to_quat(e) * ld(7));
   }
-  const auto edges = concat(to_batch<T>(edge), exactly_locked_quats<C, T>(11));
+  const auto edges = concat(to_batch<T>(edge), exactly_locked_quats<S, T>(11));
 
   for (const auto* in : {&random, &edges}) {
     const bool is_random = in == &random;
-    for (std::size_t n : is_random ? driver_sizes<T>(isa) : std::vector<std::size_t>{in->size()}) {
+    for (std::size_t n : is_random ? sizes<S, T>(isa) : std::vector<std::size_t>{in->size()}) {
       const auto q = prefix(*in, n);
       vec3_batch<T> e(n);
-      C::from_quat(q, e);
-      const std::string what = std::string(C::name) + (is_random ? " random, size " + std::to_string(n) : " edges");
-      // Direct from q, every angle is accurate even next to lock (the reference computes the
-      // near-lock entries without cancellation): the plain bound, no condition factor.
+      S::from_quat(q, e);
+      const std::string what = std::string(S::name) + (is_random ? " random, size " + std::to_string(n) : " edges");
+      // Direct from q every angle is accurate even next to lock: no condition factor.
       const worst_case w = compare_angles(
-          e, [&](std::size_t i) { return C::ref_from_quat(quat_of(element(q, i))); }, [](std::size_t) { return ld(1); });
+          e, [&](std::size_t i) { return S::ref_from_quat(quat_of(element(q, i))); }, [](std::size_t) { return ld(1); });
       log_accuracy<T>(what + " angles from q", w.error);
       EXPECT_LE(w.error, bound<T>) << what << ": " << w.describe();
       ld rebuild = 0;
       for (std::size_t i = 0; i < n; ++i)
-        rebuild = std::max(rebuild, (C::ref_to_rot3(vec3_of(element(e, i))) - ref::quat_to_rot3(quat_of(element(q, i))))
+        rebuild = std::max(rebuild, (S::ref_to_rot3(vec3_of(element(e, i))) - ref::quat_to_rot3(quat_of(element(q, i))))
                                         .cwiseAbs()
                                         .maxCoeff());
-      // Angles rounded to T, each moving R by up to its rounding: a few units of the bound.
       log_accuracy<T>(what + " rebuilt R", rebuild);
       EXPECT_LE(rebuild, 4 * bound<T>) << what << ": rebuilt R";
-      expect_in_range(e, what);
+      expect_in_range<S>(e, what);
     }
   }
   // q and -q give the same angles.
@@ -266,88 +346,180 @@ void check_from_quat(const std::string& isa) {
   for (std::size_t i = 0; i < edges.size(); ++i)
     for (std::size_t k = 0; k < 4; ++k) neg(i, k) = -edges(i, k);
   vec3_batch<T> e1(edges.size()), e2(edges.size());
-  C::from_quat(edges, e1);
-  C::from_quat(neg, e2);
+  S::from_quat(edges, e1);
+  S::from_quat(neg, e2);
   const worst_case ws = compare_angles(e2, [&](std::size_t i) { return vec3_of(element(e1, i)); }, [](std::size_t) { return ld(1); });
-  EXPECT_LE(ws.error, bound<T>) << C::name << " q vs -q: " << ws.describe();
+  EXPECT_LE(ws.error, bound<T>) << S::name << " q vs -q: " << ws.describe();
   // At exact lock the last angle is exactly 0.
-  const auto locked = exactly_locked_quats<C, T>(12);
+  const auto locked = exactly_locked_quats<S, T>(12);
   vec3_batch<T> el(locked.size());
-  C::from_quat(locked, el);
-  for (std::size_t i = 0; i < el.size(); ++i) EXPECT_EQ(el(i, 2), T(0)) << C::name << " locked element " << i;
+  S::from_quat(locked, el);
+  for (std::size_t i = 0; i < el.size(); ++i) EXPECT_EQ(el(i, 2), T(0)) << S::name << " locked element " << i;
   // The zero quaternion gives NaN.
   quat_batch<T> zero(3);
   vec3_batch<T> ez(3);
-  C::from_quat(zero, ez);
+  S::from_quat(zero, ez);
   for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(ez(i, k))) << C::name << " zero quaternion";
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(ez(i, k))) << S::name << " zero quaternion";
 
-  auto kernel = [](const auto& x, auto& out) { C::from_quat(x, out); };
-  auto reference = [](const values<4>& v) { return values_of(C::ref_from_quat(quat_of(v))); };
-  // Angles at +-pi may flip sign between kernel and reference; the clean-lane check there is
-  // coarse on purpose (the comparisons above are the accuracy tests).
+  auto kernel = [](const auto& x, auto& out) { S::from_quat(x, out); };
+  auto reference = [](const values<4>& v) { return values_of(S::ref_from_quat(quat_of(v))); };
   expect_nonfinite_isolated<T, 3>(prefix(random, 100), kernel, reference, [](const values<3>&) { return ld(1e3); },
                                   bound<T>, poison_spread::whole_output);
 }
-RIGIDBATCH_COVERS(Euler, FromQuatMatchesReferenceEvenNearLock, "quat_to_euler_xyz", "quat_to_euler_zyx");
+EULER_COVERS(FromQuatMatchesReferenceEvenNearLock, entries("quat_to_euler_", ""));
 TEST_P(Euler, FromQuatMatchesReferenceEvenNearLock) {
-  check_from_quat<xyz_convention, float>(GetParam());
-  check_from_quat<xyz_convention, double>(GetParam());
-  check_from_quat<zyx_convention, float>(GetParam());
-  check_from_quat<zyx_convention, double>(GetParam());
+  for_each_sequence([&](auto s) {
+    check_from_quat<decltype(s), float>(GetParam());
+    check_from_quat<decltype(s), double>(GetParam());
+  });
 }
 
 // ---- round trips ---------------------------------------------------------------------------
 
-template <class C, class T>
+// angles -> R -> angles -> R, and angles -> q -> angles -> q, all through the kernels: the second
+// rotation is the first to a few roundings everywhere (lock and +-pi included); the angles come
+// back away from lock (|middle - lock| >= 0.1) to the bound times their condition number.
+template <class S, class T>
 void check_round_trips() {
-  // Away from lock (|middle| <= pi/2 - 0.1, so the condition number 1/cos(middle) is at most
-  // 10): angles -> R -> angles and angles -> q -> angles give the angles back, to the bound
-  // times that condition number (the rounded R or q fixes them no better) and two kernels.
-  Random r(13);
-  std::vector<V3> angles(20000);
-  for (auto& e : angles) e = V3(r.uniform(-pi_ld, pi_ld), r.uniform(-pi_ld / 2 + 0.1L, pi_ld / 2 - 0.1L), r.uniform(-pi_ld, pi_ld));
+  auto angles = random_angles<S>(20000, 13, 0, ld(0.1));
+  const std::size_t well_conditioned = angles.size();
+  for (const V3& e : edge_angles<S>(14)) angles.push_back(e);
   const auto e0 = to_batch<T>(angles);
-  rot3_batch<T> R(e0.size());
-  quat_batch<T> q(e0.size());
-  vec3_batch<T> e1(e0.size()), e2(e0.size());
-  C::to_rot3(e0, R);
-  C::from_rot3(R, e1);
-  C::to_quat(e0, q);
-  C::from_quat(q, e2);
+  const std::size_t n = e0.size();
+  rot3_batch<T> R0(n), R1(n), Rq(n);
+  quat_batch<T> q0(n), q1(n);
+  vec3_batch<T> e1(n), e2(n), e3(n);
+  S::to_rot3(e0, R0);
+  S::from_rot3(R0, e1);
+  S::to_rot3(e1, R1);
+  S::to_quat(e0, q0);
+  S::from_quat(q0, e2);
+  S::to_quat(e2, q1);
+  ld dR = 0, dq = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < 9; ++k) dR = std::max(dR, std::fabs(ld(R1(i, k)) - ld(R0(i, k))));
+    // q1 = +-q0: the angles may come back as the other triple of the same rotation.
+    ld plus = 0, minus = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      plus = std::max(plus, std::fabs(ld(q1(i, k)) - ld(q0(i, k))));
+      minus = std::max(minus, std::fabs(ld(q1(i, k)) + ld(q0(i, k))));
+    }
+    dq = std::max(dq, std::min(plus, minus));
+  }
+  EXPECT_LE(dR, 4 * bound<T>) << S::name << " angles -> R -> angles -> R";
+  EXPECT_LE(dq, 4 * bound<T>) << S::name << " angles -> q -> angles -> q";
   auto want = [&](std::size_t i) { return vec3_of(element(e0, i)); };
-  auto cond = [&](std::size_t i) { return 2 / std::cos(ld(e0(i, 1))); };
-  const worst_case w1 = compare_angles(e1, want, cond);
-  EXPECT_LE(w1.error, bound<T>) << C::name << " angles -> R -> angles: " << w1.describe();
-  const worst_case w2 = compare_angles(e2, want, cond);
-  EXPECT_LE(w2.error, bound<T>) << C::name << " angles -> q -> angles: " << w2.describe();
+  auto cond = [&](std::size_t i) { return 2 / S::lock_distance(ld(e0(i, 1))); };
+  const auto head = [&](const vec3_batch<T>& b) { return prefix(b, well_conditioned); };
+  const worst_case w1 = compare_angles(head(e1), want, cond);
+  EXPECT_LE(w1.error, bound<T>) << S::name << " angles -> R -> angles: " << w1.describe();
+  const worst_case w2 = compare_angles(head(e2), want, cond);
+  EXPECT_LE(w2.error, bound<T>) << S::name << " angles -> q -> angles: " << w2.describe();
   // The two paths from q agree: quat_to_euler(q) vs rot3_to_euler(quat_to_rot3(q)).
-  rot3_batch<T> Rq(e0.size());
-  vec3_batch<T> e3(e0.size());
-  quat_to_rot3(q, Rq);
-  C::from_rot3(Rq, e3);
-  const worst_case w3 = compare_angles(e3, [&](std::size_t i) { return vec3_of(element(e2, i)); }, cond);
-  EXPECT_LE(w3.error, bound<T>) << C::name << " quaternion path vs matrix path: " << w3.describe();
+  quat_to_rot3(q0, Rq);
+  S::from_rot3(Rq, e3);
+  const worst_case w3 =
+      compare_angles(head(e3), [&](std::size_t i) { return vec3_of(element(e2, i)); }, cond);
+  EXPECT_LE(w3.error, bound<T>) << S::name << " quaternion path vs matrix path: " << w3.describe();
 }
 TEST_P(Euler, RoundTrips) {
-  check_round_trips<xyz_convention, float>();
-  check_round_trips<xyz_convention, double>();
-  check_round_trips<zyx_convention, float>();
-  check_round_trips<zyx_convention, double>();
+  for_each_sequence([&](auto s) {
+    check_round_trips<decltype(s), float>();
+    check_round_trips<decltype(s), double>();
+  });
 }
 
-// Half turns about each axis, with every sign of their zero entries (+0 or -0, as rounding
-// leaves them), and the quaternions of the same half turns with signed zeros: wherever an outer
-// angle has magnitude pi it comes back as +pi, on every instruction set, so the sign of a zero no
-// product should depend on cannot pick -pi on one and +pi on another.
+// ---- independent products, scipy's names ---------------------------------------------------
+
+// Elementary rotations written out here (not the reference's Eigen::AngleAxis), and their
+// products in the order scipy.spatial.transform.Rotation.from_euler defines: upper-case names
+// intrinsic, R = R_a(t1) R_b(t2) R_c(t3); lower-case extrinsic, R = R_c(t3) R_b(t2) R_a(t1).
+M3 elementary(int axis, ld t) {
+  const ld c = std::cos(t), s = std::sin(t);
+  M3 R = M3::Identity();
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  R(u, u) = c;
+  R(u, v) = -s;
+  R(v, u) = s;
+  R(v, v) = c;
+  return R;
+}
+
+// Every sequence, every ISA, both types: the intrinsic name through the function itself, the
+// extrinsic one through the reversed sequence and reversed_angles, for both directions.
+template <class S, class T>
+void check_products() {
+  constexpr int a = S::a1, b = S::a2, c = S::a3;
+  const std::vector<V3> angles = {{0.3L, -0.7L, 1.9L}, {-2.5L, 0.4L, -0.1L}, {1.0L, 1.2L, 3.0L}, {pi_ld, 0.5L, -pi_ld / 3}};
+  const std::size_t n = angles.size();
+  const auto e = to_batch<T>(angles);
+  rot3_batch<T> R(n);
+  S::to_rot3(e, R);
+  vec3_batch<T> back(n);
+  S::from_rot3(R, back);
+  for (std::size_t m = 0; m < n; ++m) {
+    const V3& t = angles[m];
+    const M3 intrinsic = elementary(a, t(0)) * elementary(b, t(1)) * elementary(c, t(2));
+    EXPECT_LE((mat3_of(element(R, m)) - intrinsic).cwiseAbs().maxCoeff(), 4 * bound<T>)
+        << "intrinsic '" << char('X' + a) << char('X' + b) << char('X' + c) << "', angles " << m;
+    const M3 rebuilt = elementary(a, ld(back(m, 0))) * elementary(b, ld(back(m, 1))) * elementary(c, ld(back(m, 2)));
+    EXPECT_LE((rebuilt - intrinsic).cwiseAbs().maxCoeff(), 8 * bound<T>) << S::name << " angles back, " << m;
+  }
+}
+
+// Extrinsic 'abc' with angles (t1, t2, t3) is rot3 of intrinsic 'cba' with (t3, t2, t1): the
+// reversed sequence's functions on reversed views, written and read in place.
+template <class S, class R_, class T>
+void check_extrinsic() {
+  static_assert(S::a1 == R_::a3 && S::a2 == R_::a2 && S::a3 == R_::a1, "R_ is S reversed");
+  const std::vector<V3> angles = {{0.3L, 0.7L, 1.9L}, {-2.5L, 0.4L, -0.1L}, {1.0L, 1.2L, 3.0L}};
+  const std::size_t n = angles.size();
+  auto e = to_batch<T>(angles);
+  rot3_batch<T> R(n);
+  R_::to_rot3(reversed_angles(e), R);
+  for (std::size_t m = 0; m < n; ++m) {
+    const V3& t = angles[m];
+    const M3 extrinsic = elementary(S::a3, t(2)) * elementary(S::a2, t(1)) * elementary(S::a1, t(0));
+    EXPECT_LE((mat3_of(element(R, m)) - extrinsic).cwiseAbs().maxCoeff(), 4 * bound<T>)
+        << "extrinsic '" << S::name << "' through reversed " << R_::name << ", angles " << m;
+  }
+  // Back to the extrinsic angles (t1, t2, t3), in place over the same planes.
+  auto out = reversed_angles(e);
+  R_::from_rot3(R, out);
+  for (std::size_t m = 0; m < n; ++m)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(ld(e(m, k)), angles[m](k), 8 * bound<T>) << "extrinsic '" << S::name << "' angles back, " << m;
+}
+
 template <class T>
+void check_all_products() {
+  for_each_sequence([](auto s) { check_products<decltype(s), T>(); });
+  check_extrinsic<seq_xyz, seq_zyx, T>();
+  check_extrinsic<seq_zyx, seq_xyz, T>();
+  check_extrinsic<seq_xzy, seq_yzx, T>();
+  check_extrinsic<seq_yzx, seq_xzy, T>();
+  check_extrinsic<seq_yxz, seq_zxy, T>();
+  check_extrinsic<seq_zxy, seq_yxz, T>();
+  check_extrinsic<seq_zxz, seq_zxz, T>();
+  check_extrinsic<seq_xyx, seq_xyx, T>();
+  check_extrinsic<seq_yzy, seq_yzy, T>();
+}
+TEST_P(Euler, MatchProductsOfElementaryRotations) {
+  check_all_products<float>();
+  check_all_products<double>();
+}
+
+// ---- signs, non-rotations ------------------------------------------------------------------
+
+// Half turns about each axis with every sign of their zero entries, and their quaternions with
+// signed zeros: an outer angle of magnitude pi always comes back as +pi.
+template <class S, class T>
 void check_outer_pi_is_positive() {
-  const T pi = static_cast<T>(pi_ld);
   std::vector<std::array<T, 9>> mats;
   std::vector<std::array<T, 4>> quats;
   for (int axis = 0; axis < 3; ++axis)
     for (int signs = 0; signs < 64; ++signs) {
-      // diag: +1 on the axis, -1 elsewhere; the six off-diagonal zeros take the bits of signs.
       std::array<T, 9> R{};
       int bit = 0;
       for (int i = 0; i < 3; ++i)
@@ -365,43 +537,33 @@ void check_outer_pi_is_positive() {
     for (std::size_t k = 0; k < 9; ++k) R(i, k) = mats[i][k];
     for (std::size_t k = 0; k < 4; ++k) q(i, k) = quats[i][k];
   }
-  vec3_batch<T> e[4] = {vec3_batch<T>(n), vec3_batch<T>(n), vec3_batch<T>(n), vec3_batch<T>(n)};
-  rot3_to_euler_xyz(R, e[0]);
-  rot3_to_euler_zyx(R, e[1]);
-  quat_to_euler_xyz(q, e[2]);
-  quat_to_euler_zyx(q, e[3]);
-  const char* names[4] = {"rot3_to_euler_xyz", "rot3_to_euler_zyx", "quat_to_euler_xyz", "quat_to_euler_zyx"};
-  std::size_t at_pi = 0;
-  for (int f = 0; f < 4; ++f)
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t k : {std::size_t(0), std::size_t(2)}) {
-        const T a = e[f](i, k);
-        EXPECT_NE(a, -pi) << names[f] << " element " << i << " angle " << k;
-        at_pi += a == pi;
-      }
-  // A half turn about the first or the last axis has one outer angle of pi, one about the middle
-  // axis two (pi, 0, pi): 4 per 3 matrices in each of the 4 functions.
-  EXPECT_EQ(at_pi, 16 * n / 3);
-}
-TEST_P(Euler, AnOuterAngleOfMagnitudePiIsPlusPi) {
-  check_outer_pi_is_positive<float>();
-  check_outer_pi_is_positive<double>();
+  vec3_batch<T> eR(n), eq(n);
+  S::from_rot3(R, eR);
+  S::from_quat(q, eq);
+  expect_in_range<S>(eR, std::string(S::name) + " half turns from R");
+  expect_in_range<S>(eq, std::string(S::name) + " half turns from q");
+  for (std::size_t i = 0; i < n; ++i) {
+    const ld err = (S::ref_to_rot3(vec3_of(element(eR, i))) - mat3_of(element(R, i))).cwiseAbs().maxCoeff();
+    EXPECT_LE(err, 4 * bound<T>) << S::name << " half turn " << i << " rebuilt";
+  }
 }
 
-// Matrices that are not rotations: finite angles for every finite input, and the angles of R
-// for any positive multiple of R, including multiples whose squared entries would overflow or
-// underflow; the zero matrix gives (0, 0, 0).
-template <class T>
+// Finite angles for any finite matrix; the angles of R for any positive multiple of R, including
+// multiples whose squared entries would overflow or underflow; (0, 0, 0) for zero. The scaled
+// copies agree to rounding of the scaled entries (unit relative error in the entries moves the
+// angles by a few ulp, times their condition; the matrices are far from lock, but for the zero
+// matrix, which stays exact), except the all-ones matrix (1): of rank one, its first angle is
+// atan2 of two cancelled sums, as ill-conditioned as an angle can be.
+template <class S, class T>
 void check_non_rotations() {
   std::vector<std::array<T, 9>> mats = {
       {0, 0, 0, 0, 0, 0, 0, 0, 0}, {1, 1, 1, 1, 1, 1, 1, 1, 1}, {1, 2, 3, 4, 5, 6, 7, 8, 9},
-      {2, 0, 0, 0, 0.5, 0, 0, 0, 3}, {-1, 0, 0, 0, 1, 0, 0, 0, 1}, {0.3f, -0.2f, 0.9f, 0.1f, 0.4f, -0.7f, -0.6f, 0.5f, 0.2f}};
+      {2, 0, 0, 0, 0.5, 0, 0, 0, 3}, {-1, 0, 0, 0, 1, 0, 0, 0, 1}, {1, 0, 0, 0, 1, 0, 0, 0, 1},
+      {0.3f, -0.2f, 0.9f, 0.1f, 0.4f, -0.7f, -0.6f, 0.5f, 0.2f}};
   const std::size_t base = mats.size();
-  // The same matrices times 1e30 and 1e-30 (float; 1e300 / 1e-300 in double), and the identity so.
-  const T scales[2] = {std::is_same_v<T, float> ? T(1e30) : T(1e300), std::is_same_v<T, float> ? T(1e-30) : T(1e-300)};
-  mats.push_back({1, 0, 0, 0, 1, 0, 0, 0, 1});
-  for (const T f : scales)
-    for (std::size_t m = 0; m <= base; ++m) {
+  const T scale = std::is_same_v<T, float> ? T(1e30) : T(1e300);
+  for (const T f : {scale, 1 / scale})
+    for (std::size_t m = 0; m < base; ++m) {
       std::array<T, 9> R = mats[m];
       for (T& x : R) x *= f;
       mats.push_back(R);
@@ -410,42 +572,36 @@ void check_non_rotations() {
   rot3_batch<T> R(n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < 9; ++k) R(i, k) = mats[i][k];
-  vec3_batch<T> xyz(n), zyx(n);
-  rot3_to_euler_xyz(R, xyz);
-  rot3_to_euler_zyx(R, zyx);
+  vec3_batch<T> e(n);
+  S::from_rot3(R, e);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < 3; ++k) {
-      EXPECT_TRUE(std::isfinite(xyz(i, k))) << "xyz, matrix " << i << " angle " << k;
-      EXPECT_TRUE(std::isfinite(zyx(i, k))) << "zyx, matrix " << i << " angle " << k;
-    }
-  for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(xyz(0, k), T(0));
-    EXPECT_EQ(zyx(0, k), T(0));
-  }
-  // Scaled copies: the angles of the unscaled matrix, to rounding of the scaled entries (unit
-  // relative error in the entries moves the angles by a few ulp, times their condition; the
-  // unscaled matrices here are far from lock, except the zero matrix, which stays exact). Not the
-  // all-ones matrix (1): of rank one, its first angle is atan2 of two cancelled sums, as
-  // ill-conditioned as an angle can be (any rounding of the entries moves it anywhere).
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(e(i, k))) << S::name << " matrix " << i << " angle " << k;
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(e(0, k), T(0)) << S::name << " zero matrix";
   const T tol = 64 * std::numeric_limits<T>::epsilon();
   for (std::size_t s = 0; s < 2; ++s)
-    for (std::size_t m = 0; m <= base; ++m) {
-      if (m == 1) continue;
-      const std::size_t i = base + 1 + s * (base + 1) + m;
-      for (std::size_t k = 0; k < 3; ++k) {
-        EXPECT_NEAR(xyz(i, k), xyz(m, k), tol) << "xyz, matrix " << m << " scaled " << scales[s] << " angle " << k;
-        EXPECT_NEAR(zyx(i, k), zyx(m, k), tol) << "zyx, matrix " << m << " scaled " << scales[s] << " angle " << k;
-      }
-    }
+    for (std::size_t m = 0; m < base; ++m)
+      for (std::size_t k = 0; m != 1 && k < 3; ++k)
+        EXPECT_NEAR(e(base * (1 + s) + m, k), e(m, k), tol) << S::name << " matrix " << m << " scaled, angle " << k;
 }
-TEST_P(Euler, NonRotationsGiveFiniteScaleFreeAngles) {
-  check_non_rotations<float>();
-  check_non_rotations<double>();
+TEST_P(Euler, SignsRangesAndNonRotations) {
+  for_each_sequence([](auto s) {
+    check_outer_pi_is_positive<decltype(s), float>();
+    check_outer_pi_is_positive<decltype(s), double>();
+    check_non_rotations<decltype(s), float>();
+    check_non_rotations<decltype(s), double>();
+  });
 }
 
 TEST(EulerErrors, MessagesNameTheFunctionAndArgument) {
   vec3_batch<double> e(4);
+  quat_batch<double> q(3);
   rot3_batch<double> R(3);
+  try {
+    quat_to_euler_zxz(q, e);
+    FAIL() << "no exception";
+  } catch (const rigidbatch::error& x) {
+    EXPECT_STREQ(x.what(), "rigidbatch::quat_to_euler_zxz: 'angles' has 4 elements but 'q' has 3");
+  }
   try {
     rot3_to_euler_zyx(R, e);
     FAIL() << "no exception";

@@ -46,6 +46,22 @@ soa_batch<T, 9> random_rotations(std::size_t n, std::uint64_t seed) {
   return R;
 }
 
+// Euler angles: outer in [-3.1, 3.1], middle 0.02 away from gimbal lock (Tait-Bryan sequences
+// [-1.55, 1.55], proper ones (a1 = a3) [0.02, 3.12]): no angle within rounding of +-pi or of lock,
+// where equally right answers differ and the result check would flag them.
+template <class T>
+soa_batch<T, 3> random_euler_angles(std::size_t n, std::uint64_t seed, bool proper = false) {
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> outer(-3.1, 3.1), middle(proper ? 0.02 : -1.55, proper ? 3.12 : 1.55);
+  soa_batch<T, 3> e(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    e(i, 0) = static_cast<T>(outer(g));
+    e(i, 1) = static_cast<T>(middle(g));
+    e(i, 2) = static_cast<T>(outer(g));
+  }
+  return e;
+}
+
 template <class T>
 soa_batch<T, 3> random_points(std::size_t n, std::uint64_t seed, double scale = 10) {
   std::mt19937_64 g(seed);
