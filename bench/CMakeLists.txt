@@ -39,7 +39,7 @@ add_executable(rigidbatch_bench
 # tests/ for the input builders the benchmarks share with the tests (tests/support/batches.hpp).
 target_include_directories(rigidbatch_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 # The list of instruction sets, and nothing else of the library's internals.
-set_source_files_properties(native/lookup.cpp PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/kernels)
+set_source_files_properties(native/lookup.cpp PROPERTIES INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/kernels;${RIGIDBATCH_GENERATED_DIR}")
 target_link_libraries(rigidbatch_bench PRIVATE rigidbatch Eigen3::Eigen benchmark::benchmark OpenMP::OpenMP_CXX
   rigidbatch_warnings)
 

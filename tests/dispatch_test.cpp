@@ -47,10 +47,13 @@ TEST(Dispatch, DetectionAgreesWithTheOperatingSystem) {
     return std::all_of(names.begin(), names.end(), [&](const char* f) { return flags.count(f) > 0; });
   };
   const auto isas = available_isas();
+  // A build may compile some sets only (RIGIDBATCH_ISA_SUBSET): those the CPU has are available.
+  const auto compiled = compiled_isas();
+  auto expected = [&](const char* isa, std::initializer_list<const char*> names) { return has(compiled, isa) && all(names); };
   EXPECT_EQ(isas.front(), "sse2");
-  EXPECT_EQ(has(isas, "sse4_2"), all({"sse4_1", "sse4_2", "ssse3", "popcnt"}));
-  EXPECT_EQ(has(isas, "avx2"), all({"avx", "avx2", "fma"}));
-  EXPECT_EQ(has(isas, "avx512"), all({"avx2", "fma", "avx512f", "avx512cd", "avx512dq", "avx512bw", "avx512vl"}));
+  EXPECT_EQ(has(isas, "sse4_2"), expected("sse4_2", {"sse4_1", "sse4_2", "ssse3", "popcnt"}));
+  EXPECT_EQ(has(isas, "avx2"), expected("avx2", {"avx", "avx2", "fma"}));
+  EXPECT_EQ(has(isas, "avx512"), expected("avx512", {"avx2", "fma", "avx512f", "avx512cd", "avx512dq", "avx512bw", "avx512vl"}));
 }
 
 // Under an emulated CPU model CI says which sets it has (RIGIDBATCH_EXPECT_ISAS=sse2,sse4_2 for

@@ -222,7 +222,8 @@ void check_avx2_matches_avx512() {
 }
 TEST(Isas, Avx2AndAvx512GiveTheSameBits) {
   const auto isas = available_isas();
-  if (std::find(isas.begin(), isas.end(), "avx512") == isas.end()) GTEST_SKIP() << "no AVX-512 here";
+  for (const char* isa : {"avx2", "avx512"})
+    if (std::find(isas.begin(), isas.end(), isa) == isas.end()) GTEST_SKIP() << "no " << isa << " here or in this build";
   check_avx2_matches_avx512<float>();
   check_avx2_matches_avx512<double>();
 }

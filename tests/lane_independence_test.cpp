@@ -153,7 +153,8 @@ void check_avx2_matches_avx512_everywhere() {
 }
 TEST(Isas, EveryOperationGivesTheSameBitsOnAvx2AndAvx512) {
   const auto isas = available_isas();
-  if (std::find(isas.begin(), isas.end(), "avx512") == isas.end()) GTEST_SKIP() << "no AVX-512 here";
+  for (const char* isa : {"avx2", "avx512"})
+    if (std::find(isas.begin(), isas.end(), isa) == isas.end()) GTEST_SKIP() << "no " << isa << " here or in this build";
   check_avx2_matches_avx512_everywhere<float>();
   check_avx2_matches_avx512_everywhere<double>();
 }

@@ -8,14 +8,14 @@ namespace rigidbatch::bench::native {
 #define RB_ISA_ROW(name, arch, bytes, flags)          \
   const isa_peers<float>* isa_peers_f32_##name();  \
   const isa_peers<double>* isa_peers_f64_##name();
-#include "isas.def"
+#include "built_isas.def"
 #undef RB_ISA_ROW
 
 template <>
 const isa_peers<float>* peers_for<float>(const std::string& isa) {
 #define RB_ISA_ROW(name, arch, bytes, flags) \
   if (isa == #name) return isa_peers_f32_##name();
-#include "isas.def"
+#include "built_isas.def"
 #undef RB_ISA_ROW
   return nullptr;
 }
@@ -24,7 +24,7 @@ template <>
 const isa_peers<double>* peers_for<double>(const std::string& isa) {
 #define RB_ISA_ROW(name, arch, bytes, flags) \
   if (isa == #name) return isa_peers_f64_##name();
-#include "isas.def"
+#include "built_isas.def"
 #undef RB_ISA_ROW
   return nullptr;
 }

@@ -13,12 +13,16 @@
 namespace rigidbatch::detail {
 namespace {
 
-#define RB_CALL_FILL(family, isa) fill_##family##_##isa(f32, f64);
+#define RB_CALL_FILL(family, isa)                                                                     \
+  if (!fill_##family##_##isa(f32, f64, table_signature()))                                           \
+    throw rigidbatch::error("rigidbatch: the " #isa " kernels of the " #family                         \
+                            " family were compiled from other operation rows than the dispatcher "   \
+                            "(an object left stale by an interrupted build?); rebuild the library");
 #define RB_ISA_ROW(isa, arch, bytes, flags)                                  \
   void fill_all_##isa(kernel_table<float>& f32, kernel_table<double>& f64) { \
     RB_FAMILIES(RB_CALL_FILL, isa)                                           \
   }
-#include "isas.def"
+#include "built_isas.def"
 #undef RB_ISA_ROW
 #undef RB_CALL_FILL
 
@@ -31,7 +35,7 @@ struct isa_row {
 };
 constexpr isa_row isa_rows[] = {
 #define RB_ISA_ROW(isa, arch, bytes, flags) {#isa, bytes, &cpu_features::isa, &fill_all_##isa},
-#include "isas.def"
+#include "built_isas.def"
 #undef RB_ISA_ROW
 };
 constexpr int isa_count = static_cast<int>(std::size(isa_rows));

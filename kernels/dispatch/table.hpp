@@ -3,6 +3,7 @@
 // driver's function for that operation with the operation's shape. Baseline-safe: function
 // pointer types only.
 #include <cstddef>
+#include <cstdint>
 
 #include "op_rows.hpp"
 
@@ -47,11 +48,37 @@ struct kernel_table {
 #undef RB_OP
 };
 
-// One fill function per family and ISA, each defined in that family's TU for that ISA.
-#define RB_DECLARE_FILL(family, isa) void fill_##family##_##isa(kernel_table<float>&, kernel_table<double>&);
+// A hash of every row as the translation unit compiling it read them (names, operation types,
+// arguments and their plane counts). Each ISA object and the dispatcher must agree on it before a
+// table is filled: an object compiled from other rows, left stale by a build interrupted while
+// an ops.def changed, would write its entries at another table's offsets.
+constexpr std::uint64_t signature_mix(std::uint64_t h, std::uint64_t v) { return (h ^ v) * 1099511628211ull; }
+constexpr std::uint64_t signature_of(const char* s, std::uint64_t h) {
+  for (; *s; ++s) h = signature_mix(h, static_cast<unsigned char>(*s));
+  return h;
+}
+constexpr std::uint64_t table_signature() {
+  std::uint64_t h = 14695981039346656037ull;
+#define RB_ENTRY(entry, op, ...)                                                      \
+  h = signature_of(#entry ";" #op ";" #__VA_ARGS__ "\n", h);                           \
+  h = signature_mix(signature_mix(signature_mix(h, RB_ROW_INPUTS(__VA_ARGS__)),        \
+                                  RB_ROW_OUTPUTS(__VA_ARGS__)),                        \
+                    RB_ROW_UNIFORM_COUNT(__VA_ARGS__));
+#define RB_OP(entry, function, op, ...) RB_ENTRY(entry, op, __VA_ARGS__)
+#include "all_ops.inc"
+#undef RB_OP
+#undef RB_ENTRY
+  return h;
+}
+
+// One fill function per family and ISA, each defined in that family's TU for that ISA: it fills
+// the family's entries and returns true if `signature` is its own table_signature(), and
+// otherwise touches nothing and returns false.
+#define RB_DECLARE_FILL(family, isa) \
+  bool fill_##family##_##isa(kernel_table<float>&, kernel_table<double>&, std::uint64_t signature);
 #define RB_ISA_ROW(isa, arch, bytes, flags) RB_FAMILIES(RB_DECLARE_FILL, isa)
 #include "families.def"
-#include "isas.def"
+#include "built_isas.def"
 #undef RB_ISA_ROW
 #undef RB_DECLARE_FILL
 

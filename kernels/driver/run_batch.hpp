@@ -7,8 +7,8 @@
 //
 // SoA planes: run_contiguous loads a register from every input plane, calls Op::apply, stores
 // every output plane. All loads of a block happen before its stores, so an output plane may be an
-// input plane. The tail (n % W elements) goes through a register-sized buffer on the stack, padded
-// with copies of the last element, and the same Op::apply: no access outside the batch, and
+// input plane. The tail (n % W elements) goes through register-sized buffers on the stack, padded
+// with copies of the last element, and the same loop: no access outside the batch, and
 // every element gets the same numerics.
 //
 // Strided (array-of-structs) planes: run_batch stages them through L1-sized SoA tiles on the
@@ -39,9 +39,10 @@ constexpr std::size_t at_least_one = N == 0 ? 1 : N;
 template <class T>
 constexpr std::size_t prefetch_distance = tuning::prefetch_bytes / sizeof(T);
 
-// Whole registers: elements [0, n - n % W).
+// Whole registers: elements [0, n - n % W). Never inlined, so that the full-register loop and the
+// tail (run_contiguous) share one copy of the kernel; the call costs once per contiguous run.
 template <bool Stream, class Op, class T, class Arch>
-std::size_t run_blocks(const T* const* in, const xsimd::batch<T, Arch>* u, T* const* out, std::size_t n) {
+[[gnu::noinline]] std::size_t run_blocks(const T* const* in, const xsimd::batch<T, Arch>* u, T* const* out, std::size_t n) {
   using B = xsimd::batch<T, Arch>;
   constexpr std::size_t W = B::size;
   constexpr std::size_t NI = Op::inputs, NO = Op::outputs;
@@ -103,24 +104,27 @@ void run_contiguous(const T* const* in, const T* uniform, T* const* out, std::si
   }
   if (i == n) return;
 
-  B x[at_least_one<NI>];
-  B y[at_least_one<NO>];
+  // The tail runs the same loop over one register of buffers: each operation's kernel is compiled
+  // into two loops only (streaming or not), not a third time for the tail, which made the ISA
+  // objects a third larger and took a quarter of their compile time (tangent, SSE2: 32 s of CPU
+  // against 23 s).
   const std::size_t rest = n - i;
-  alignas(64) T buf[W];
+  alignas(64) T in_buf[at_least_one<NI>][W];
+  alignas(64) T out_buf[at_least_one<NO>][W];
+  const T* src[at_least_one<NI>];
+  T* dst[at_least_one<NO>];
   // The lanes past the batch repeat its last element: an input valid for the operation whatever
   // the operation is, so valid input raises no floating-point flag (zeros gave 0/0 in
   // quat_normalize and nine others, SIGFPE where traps are enabled). Lanes are independent, so
   // what the padding computes never reaches the real elements.
   for (std::size_t k = 0; k < NI; ++k) {
-    std::memcpy(buf, in[k] + i, rest * sizeof(T));
-    std::fill(buf + rest, buf + W, in[k][n - 1]);
-    x[k] = B::load_aligned(buf);
+    std::memcpy(in_buf[k], in[k] + i, rest * sizeof(T));
+    std::fill(in_buf[k] + rest, in_buf[k] + W, in[k][n - 1]);
+    src[k] = in_buf[k];
   }
-  Op::apply(x, u, y);
-  for (std::size_t k = 0; k < NO; ++k) {
-    y[k].store_aligned(buf);
-    std::memcpy(out[k] + i, buf, rest * sizeof(T));
-  }
+  for (std::size_t k = 0; k < NO; ++k) dst[k] = out_buf[k];
+  run_blocks<false, Op, T, Arch>(src, u, dst, W);
+  for (std::size_t k = 0; k < NO; ++k) std::memcpy(out[k] + i, out_buf[k], rest * sizeof(T));
 }
 
 // Elements per staging tile: about 16 KiB of tile for all planes together (a third of L1),
