@@ -47,7 +47,7 @@ add_test(NAME tools.compare_flags_regressions
 
 # The command-line tool, run as a user runs it (tests/cli/cli_test.sh).
 if(TARGET rigidbatch_cli)
-  foreach(case usage convert transform velocity bad_input real_data)
+  foreach(case usage convert transform velocity bad_input cloud real_data)
     add_test(NAME cli.${case}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rigidbatch_cli>
               ${RIGIDBATCH_TRAJECTORY_DATA} ${case})

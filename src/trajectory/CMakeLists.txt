@@ -1,9 +1,14 @@
-# rigidbatch::trajectory: pose-stream I/O (TUM, KITTI, EuRoC, .npy) and trajectory metrics, a
+# rigidbatch::trajectory: pose-stream I/O (TUM, KITTI, EuRoC, .npy), point-cloud files transformed
+# by one pose (.xyz, .npy, PLY) and trajectory metrics, a
 # layer above the kernels that uses only their public API. Eigen (for Eigen::umeyama) is used
 # inside and not propagated; OpenMP (parallel parsing) is linked, as for the kernels.
 add_library(rigidbatch_trajectory STATIC
   atomic_file.cpp
   block_source.cpp
+  cloud_io.cpp
+  cloud_ply.cpp
+  cloud_records.cpp
+  cloud_xyz.cpp
   metrics.cpp
   npy.cpp
   reader.cpp

@@ -29,7 +29,7 @@ std::string after_key(const std::string& h, const std::string& key, const std::s
 }
 }  // namespace
 
-npy_header read_npy_header(std::FILE* f, const std::string& path) {
+npy_array read_npy_array(std::FILE* f, const std::string& path) {
   unsigned char pre[12];
   if (std::fread(pre, 1, 10, f) != 10 || std::memcmp(pre, magic, 6) != 0)
     throw io_error(path + ": not a .npy file (no \\x93NUMPY magic string)");
@@ -46,7 +46,7 @@ npy_header read_npy_header(std::FILE* f, const std::string& path) {
   }
   std::string h(len, '\0');
   if (std::fread(h.data(), 1, len, f) != len) bad(path, "truncated");
-  npy_header out;
+  npy_array out;
   out.data_offset = offset + len;
   std::string d = after_key(h, "descr", path);
   if (d.rfind("'<f8'", 0) == 0) out.f32 = false;
@@ -57,7 +57,8 @@ npy_header read_npy_header(std::FILE* f, const std::string& path) {
   std::string s = after_key(h, "shape", path);
   std::size_t close = s.find(')');
   if (s.empty() || s[0] != '(' || close == std::string::npos) bad(path, "cannot read the shape");
-  std::vector<std::size_t> dims;
+  std::vector<std::size_t>& dims = out.dims;
+  out.shape_text = "(" + s.substr(1, close - 1) + ")";
   std::string inner = s.substr(1, close - 1);
   for (std::size_t i = 0; i < inner.size();) {
     while (i < inner.size() && (inner[i] == ' ' || inner[i] == ',')) ++i;
@@ -68,10 +69,18 @@ npy_header read_npy_header(std::FILE* f, const std::string& path) {
     dims.push_back(std::stoull(inner.substr(i, j - i)));
     i = j;
   }
-  if (dims.size() != 2 || (dims[1] != 8 && dims[1] != 12))
-    bad(path, "expected shape (N, 8) (t tx ty tz qx qy qz qw) or (N, 12) (KITTI rows), found (" + inner + ")");
-  out.rows = dims[0];
-  out.cols = dims[1];
+  return out;
+}
+
+npy_header read_npy_header(std::FILE* f, const std::string& path) {
+  const npy_array a = read_npy_array(f, path);
+  if (a.dims.size() != 2 || (a.dims[1] != 8 && a.dims[1] != 12))
+    bad(path, "expected shape (N, 8) (t tx ty tz qx qy qz qw) or (N, 12) (KITTI rows), found " + a.shape_text);
+  npy_header out;
+  out.f32 = a.f32;
+  out.rows = a.dims[0];
+  out.cols = a.dims[1];
+  out.data_offset = a.data_offset;
   return out;
 }
 

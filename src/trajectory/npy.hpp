@@ -1,6 +1,7 @@
 #pragma once
 // NumPy .npy files (format versions 1-3): a 2-D little-endian float64 or float32 array in C order,
-// (N, 8) with the columns of TUM (t tx ty tz qx qy qz qw) or (N, 12) with those of KITTI.
+// (N, 8) with the columns of TUM (t tx ty tz qx qy qz qw) or (N, 12) with those of KITTI; point
+// clouds (cloud_io.cpp) read the same header with other shapes.
 #include <cstddef>
 #include <cstdio>
 #include <string>
@@ -16,7 +17,17 @@ struct npy_header {
   std::size_t data_offset = 0;
 };
 
-// Reads and checks the header at the start of f; throws io_error naming path and what is wrong.
+// Any float64 or float32 little-endian C-order array: its dims and where its data starts (f is
+// left there). Throws io_error naming path and what is wrong (other dtypes, Fortran order).
+struct npy_array {
+  bool f32 = false;
+  std::vector<std::size_t> dims;
+  std::string shape_text;  // "(3, 4)" as the header has it, for messages
+  std::size_t data_offset = 0;
+};
+npy_array read_npy_array(std::FILE* f, const std::string& path);
+
+// Reads and checks the header of a trajectory ((N, 8) or (N, 12)) at the start of f.
 npy_header read_npy_header(std::FILE* f, const std::string& path);
 
 // The header of a (rows, cols) float64 array, padded to a fixed 128 bytes so that it can be

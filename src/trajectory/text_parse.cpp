@@ -118,6 +118,8 @@ std::string field_label(const layout& L, std::size_t k) {
 
 }  // namespace
 
+bool read_finite(std::string_view field, double& v, std::string& why) { return read_number(field, v, why); }
+
 std::string quote(const char* b, const char* e) {
   std::string s(b, e);
   if (s.size() > 40) s = s.substr(0, 37) + "...";

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rigidbatch/trajectory/io.hpp"
@@ -46,6 +47,10 @@ void parse_stamp_lines(const char* begin, const char* end, bool require_increasi
 
 // Counts fields of the first data line of [begin, end) split by whitespace (0 if none).
 std::size_t count_fields_of_first_line(const char* begin, const char* end);
+
+// One whole field as a finite double (std::from_chars); false with the reason in why (empty,
+// not a number, trailing characters, out of range, NaN or Inf).
+bool read_finite(std::string_view field, double& v, std::string& why);
 
 // "'text'" quoted for a message, shortened when long.
 std::string quote(const char* b, const char* e);

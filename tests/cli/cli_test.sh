@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the real rigidbatch binary: exit codes, stdout, stderr and the files it writes.
-#   cli_test.sh BINARY DATA_DIR CASE      CASE: usage | convert | transform | velocity | bad_input | real_data
+#   cli_test.sh BINARY DATA_DIR CASE      CASE: usage | convert | transform | velocity | bad_input | cloud | real_data
 set -uo pipefail
 bin=$1 data=$2 case=$3
 work=$(mktemp -d)
@@ -42,7 +42,7 @@ TXT
 case $case in
 usage)
   expect 0 "$bin" --help
-  for c in convert transform relative resample velocity ape rpe info demo; do contains "$work/out" "$c"; done
+  for c in convert transform transform-cloud relative resample velocity ape rpe info demo; do contains "$work/out" "$c"; done
   expect 0 "$bin" ape --help
   contains "$work/out" "--align"
   expect 2 "$bin"
@@ -162,6 +162,137 @@ bad_input)
   printf '100 0 0 0 0 0 0 1\n' > "$work/far.txt"
   expect 1 "$bin" ape "$small" "$work/far.txt"
   contains "$work/err" "no pair of stamps"
+  ;;
+cloud)
+  # Point clouds (transform-cloud): files made with numpy, results checked against numpy's R p + t.
+  py=/usr/bin/python3  # Debian's, which has numpy
+  "$py" - "$work" <<'PY'
+import numpy as np, sys
+w = sys.argv[1]
+rng = np.random.default_rng(5)
+p = rng.normal(0, 10, (2500, 4))
+np.save(f"{w}/d3.npy", p[:, :3])
+np.save(f"{w}/f3.npy", p[:, :3].astype(np.float32))
+np.save(f"{w}/d4.npy", p)
+np.save(f"{w}/f4.npy", p.astype(np.float32))
+# PLY: float x y z with a colour and an intensity after them (records of 19 bytes), then faces.
+rec = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1"),
+                ("intensity", "<f4")])
+v = np.zeros(2500, rec)
+for k, c in enumerate("xyz"): v[c] = p[:, k]
+v["red"] = np.arange(2500) % 256; v["intensity"] = p[:, 3]
+head = ("ply\nformat binary_little_endian 1.0\ncomment test cloud\nelement vertex 2500\nproperty float x\n"
+        "property float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+        "property float intensity\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n")
+open(f"{w}/c.ply", "wb").write(head.encode() + v.tobytes() + bytes([3, 0, 0, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0]))
+with open(f"{w}/c.xyz", "w") as f:
+    f.write("# x y z r g b\n")
+    for i, r in enumerate(p):
+        f.write(f"{r[0]!r}\t{r[1]!r}  {r[2]!r} {i % 7} 0 1\n")
+PY
+  # Round trips: the identity gives every binary file back byte for byte; xyz the same numbers
+  # (written with single blanks between x y z), and byte for byte from then on.
+  for f in d3.npy f3.npy d4.npy f4.npy c.ply; do
+    expect 0 "$bin" transform-cloud "$work/$f" "$work/id_$f" --pose "0 0 0 0 0 0 1"
+    cmp -s "$work/$f" "$work/id_$f" || fail "the identity changed $f"
+  done
+  expect 0 "$bin" transform-cloud "$work/c.xyz" "$work/id_c.xyz" --pose "0 0 0 0 0 0 1"
+  close "$work/c.xyz" "$work/id_c.xyz" 0
+  expect 0 "$bin" transform-cloud "$work/id_c.xyz" "$work/id2_c.xyz" --pose "0 0 0 0 0 0 1"
+  cmp -s "$work/id_c.xyz" "$work/id2_c.xyz" || fail "the identity changed a written .xyz"
+  contains "$work/id_c.xyz" "# x y z r g b"
+  # A pose, then its inverse: the points back to rounding; R p + t as numpy computes it.
+  pose="1 -2 0.5 0.1 0.2 0.3 0.927361849549570"  # a unit quaternion (x y z w)
+  for f in d3.npy f3.npy d4.npy f4.npy c.ply c.xyz; do
+    expect 0 "$bin" transform-cloud "$work/$f" "$work/g_$f" --pose "$pose"
+    expect 0 "$bin" transform-cloud "$work/g_$f" "$work/gi_$f" --pose "$pose" --invert
+  done
+  "$py" - "$work" <<'PY' || fail "transform-cloud does not give R p + t"
+import numpy as np, sys
+w = sys.argv[1]
+x, y, z, qw = 0.1, 0.2, 0.3, 0.927361849549570
+R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - qw * z), 2 * (x * z + qw * y)],
+              [2 * (x * y + qw * z), 1 - 2 * (x * x + z * z), 2 * (y * z - qw * x)],
+              [2 * (x * z - qw * y), 2 * (y * z + qw * x), 1 - 2 * (x * x + y * y)]])
+t = np.array([1, -2, 0.5])
+def ply(path):
+    data = open(path, "rb").read()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    rec = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("rgb", "u1", 3), ("intensity", "<f4")])
+    return data[:end], np.frombuffer(data[end:end + 2500 * 19], rec), data[end + 2500 * 19:]
+def xyz(path):
+    rows = [l.split() for l in open(path) if not l.startswith("#")]
+    return np.array([[float(v) for v in r[:3]] for r in rows]), [r[3:] for r in rows]
+for f, tol in [("d3.npy", 1e-13), ("f3.npy", 1e-5), ("d4.npy", 1e-13), ("f4.npy", 1e-5)]:
+    p, g, gi = (np.load(f"{w}/{n}") for n in (f, "g_" + f, "gi_" + f))
+    assert g.dtype == p.dtype and g.shape == p.shape, f
+    want = p[:, :3].astype(np.float64) @ R.T + t
+    assert np.allclose(g[:, :3], want, rtol=tol, atol=tol * 30), (f, np.abs(g[:, :3] - want).max())
+    assert np.allclose(gi, p, rtol=tol, atol=tol * 30), f
+    if p.shape[1] == 4: assert (g[:, 3] == p[:, 3]).all(), f
+h0, v0, f0 = ply(f"{w}/c.ply"); h1, v1, f1 = ply(f"{w}/g_c.ply")
+assert h0 == h1 and f0 == f1 and (v0["rgb"] == v1["rgb"]).all() and (v0["intensity"] == v1["intensity"]).all()
+p0 = np.stack([v0[c] for c in "xyz"], 1).astype(np.float64)
+p1 = np.stack([v1[c] for c in "xyz"], 1)
+assert np.allclose(p1, p0 @ R.T + t, rtol=1e-5, atol=3e-4), np.abs(p1 - (p0 @ R.T + t)).max()
+(p0, e0), (p1, e1), (p2, _) = xyz(f"{w}/c.xyz"), xyz(f"{w}/g_c.xyz"), xyz(f"{w}/gi_c.xyz")
+assert e0 == e1 and np.allclose(p1, p0 @ R.T + t, rtol=1e-13, atol=1e-12) and np.allclose(p2, p0, rtol=1e-13, atol=1e-12)
+PY
+  # Streaming: 2500 points in chunks of 100 give the same file as in one chunk.
+  for f in d4.npy f3.npy c.ply c.xyz; do
+    expect 0 "$bin" transform-cloud "$work/$f" "$work/s_$f" --pose "$pose" --chunk-points 100 --timing
+    contains "$work/err" "2500 points"
+    contains "$work/err" "in 25 chunks"
+    cmp -s "$work/g_$f" "$work/s_$f" || fail "chunks of 100 changed $f"
+  done
+  # The format named, whatever the extensions.
+  cp "$work/c.ply" "$work/c.bin"
+  expect 0 "$bin" transform-cloud "$work/c.bin" "$work/g_c.dat" --pose "$pose" --format ply
+  cmp -s "$work/g_c.ply" "$work/g_c.dat" || fail "--format ply differs from .ply"
+  # Bad usage: exit 2 and nothing written.
+  expect 2 "$bin" transform-cloud "$work/c.xyz" "$work/u1.xyz"
+  contains "$work/err" "--pose is required"
+  expect 2 "$bin" transform-cloud "$work/c.xyz" "$work/u2.xyz" --pose "1 2 3"
+  contains "$work/err" "--pose: expected 7 numbers (tx ty tz qx qy qz qw) or 12"
+  expect 2 "$bin" transform-cloud "$work/c.xyz" "$work/u3.xyz" --pose "0 0 0 0 0 0 0"
+  contains "$work/err" "--pose: the quaternion is zero"
+  expect 2 "$bin" transform-cloud "$work/c.bin" "$work/u4.ply" --pose "$pose"
+  contains "$work/err" "cannot tell the format of $work/c.bin from its extension"
+  expect 2 "$bin" transform-cloud "$work/c.ply" "$work/u5.xyz" --pose "$pose"
+  contains "$work/err" "transform-cloud writes the format it reads: $work/c.ply is ply, $work/u5.xyz is named as xyz"
+  expect 2 "$bin" transform-cloud "$work/c.ply" "$work/u6.ply" --pose "$pose" --format pcd
+  expect 2 "$bin" transform-cloud "$work/c.ply" "$work/u7.ply" --pose "$pose" --chunk-points 0
+  for u in 1 2 3 5 6 7; do ls "$work"/u$u* > /dev/null 2>&1 && fail "usage error $u wrote a file"; done
+  # Bad data: exit 1, the file, line and field named, the old output kept, no temporary left.
+  bad() {  # NAME CONTENT MESSAGE
+    printf "$2" > "$work/$1"
+    echo old > "$work/out_$1"
+    expect 1 "$bin" transform-cloud "$work/$1" "$work/out_$1" --pose "$pose" --chunk-points 1
+    contains "$work/err" "rigidbatch: error: $work/$1$3"
+    [ "$(cat "$work/out_$1")" = old ] || fail "a failed transform-cloud of $1 changed the existing output"
+  }
+  bad b1.xyz '# c\n1 2 3\n\n4 5\n' ":4: expected 3 fields (x y z), found 2"
+  bad b2.xyz '1 2 3\n4 5 nan\n' ":2: field 3 (z): expected a finite number, found 'nan'"
+  bad b3.xyz '1 2 3\r\n1 2 3\r\n1 2e 3\r\n' ":3: field 2 (y): expected a number, found '2e'"
+  bad b4.xyz '1e400 2 3\n' ":1: field 1 (x): the number '1e400' is out of range"
+  bad b5.ply 'ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n' \
+      ": PLY header line 2: format ascii 1.0 is not supported"
+  bad b6.ply 'ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n' \
+      ": PLY header line 3: the vertex element has no property 'z'"
+  head -c 2000 "$work/c.ply" > "$work/b7.ply"; echo old > "$work/out_b7.ply"
+  expect 1 "$bin" transform-cloud "$work/b7.ply" "$work/out_b7.ply" --pose "$pose" --chunk-points 10
+  contains "$work/err" "b7.ply: truncated: the header declares 2500 points of 19 bytes, the data ends after 90 of them"
+  [ "$(cat "$work/out_b7.ply")" = old ] || fail "a truncated PLY changed the existing output"
+  head -c 1000 "$work/f3.npy" > "$work/b8.npy"
+  expect 1 "$bin" transform-cloud "$work/b8.npy" "$work/out_b8.npy" --pose "$pose"
+  contains "$work/err" "b8.npy: truncated: the header declares 2500 points of 12 bytes, the data ends after 72 of them"
+  [ ! -e "$work/out_b8.npy" ] || fail "a failed transform-cloud left a file"
+  "$py" -c "import numpy as np; np.save('$work/b9.npy', np.zeros((4, 2)))"
+  expect 1 "$bin" transform-cloud "$work/b9.npy" "$work/out_b9.npy" --pose "$pose"
+  contains "$work/err" "b9.npy: .npy header: expected shape (N, 3) (x y z) or (N, 4) (x y z and one more), found (4, 2)"
+  expect 1 "$bin" transform-cloud "$work/missing.xyz" "$work/out_m.xyz" --pose "$pose"
+  contains "$work/err" "missing.xyz: cannot open for reading"
+  ls "$work" | grep -q tmp && fail "a temporary file was left: $(ls "$work" | grep tmp)"
   ;;
 real_data)
   ref="$data/fr2_desk_groundtruth.txt" est="$data/fr2_desk_ORB.txt"

@@ -1,6 +1,7 @@
 # The command-line tool `rigidbatch`: links the installed-style targets like any user would.
 add_executable(rigidbatch_cli
   main.cpp
+  cloud.cpp
   common.cpp
   convert.cpp
   demo.cpp

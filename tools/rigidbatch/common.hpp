@@ -84,6 +84,7 @@ struct command {
 };
 command add_convert(CLI::App& app);
 command add_transform(CLI::App& app);
+command add_transform_cloud(CLI::App& app);
 command add_relative(CLI::App& app);
 command add_resample(CLI::App& app);
 command add_ape(CLI::App& app);

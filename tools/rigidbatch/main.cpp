@@ -5,12 +5,13 @@
 #include "rigidbatch/error.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"rigidbatch: convert, transform and evaluate pose streams (TUM, KITTI, EuRoC, .npy)"};
+  CLI::App app{"rigidbatch: convert, transform and evaluate pose streams (TUM, KITTI, EuRoC, .npy) and point clouds"};
   app.require_subcommand(1);
   rbtool::global_options g;
   app.add_option("--threads", g.threads, "threads for parsing and kernels (0: OpenMP's default)");
   app.add_option("--arch", g.arch, "instruction set of the kernels (sse2, sse4_2, avx2, avx512)");
   const rbtool::command commands[] = {rbtool::add_convert(app), rbtool::add_transform(app),
+                                      rbtool::add_transform_cloud(app),
                                       rbtool::add_relative(app), rbtool::add_resample(app),
                                       rbtool::add_velocity(app),
                                       rbtool::add_ape(app),      rbtool::add_rpe(app),
