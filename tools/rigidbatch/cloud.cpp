@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "common.hpp"
+#include "rigidbatch/dispatch.hpp"
 #include "rigidbatch/se3.hpp"
 #include "rigidbatch/trajectory/cloud_io.hpp"
 
@@ -53,6 +54,11 @@ command add_transform_cloud(CLI::App& app) {
                                   tr::cloud_format_name(out_fmt) + " (give --format to write " +
                                   tr::cloud_format_name(opt.fmt) + " under that name)");
             }
+            // One chunk is tens of microseconds of kernel work between a read and a write: a
+            // parallel region per chunk costs more than it gives (on a loaded 2-core machine 10x
+            // slower with OpenMP's spinning threads), so the kernels run on one thread unless
+            // --threads asks otherwise.
+            if (threads_option() == 0) rigidbatch::set_num_threads(1);
             stopwatch clock;
             const tr::cloud_stats s = tr::transform_cloud(a->in, a->out, pose, opt);
             if (a->timing) {
