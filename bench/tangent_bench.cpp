@@ -248,6 +248,113 @@ void register_remaining_tangent_ops() {
       });
 }
 
+// Acting on a point, compose, inverse, exp and log with their Jacobians (fused): the reference
+// loop evaluates the value and the Jacobian's closed form.
+template <class T>
+void register_group_jacobians() {
+  using V6 = Eigen::Matrix<T, 6, 1>;
+  auto rot_point = [](std::size_t n, std::uint64_t s) { return join(random_rotations<T>(n, s), random_points<T>(n, s + 1)); };
+  register_tangent_op<T, 12, 21>(
+      "so3_apply_jacobians", rot_point,
+      [](const auto& in, auto& out) {
+        so3_apply(components<9>(in, 0), components<3>(in, 9), components<3>(out, 0), components<9>(out, 3), components<9>(out, 12));
+      },
+      [](const auto& in, auto& out, std::size_t i) {
+        const M3<T> R = mat3_at(in, i);
+        const V3<T> p = vec3_at(in, i, 9);
+        put_vec3(out, i, V3<T>(R * p));
+        put_matrix<T, 3>(out, i, reference::so3_apply_jacobian_r<T>(R, p), 3);
+        put_matrix<T, 3>(out, i, R, 12);
+      });
+  auto pose_point = [](std::size_t n, std::uint64_t s) {
+    return join(join(random_rotations<T>(n, s), random_points<T>(n, s + 1)), random_points<T>(n, s + 2));
+  };
+  register_tangent_op<T, 15, 30>(
+      "se3_transform_points_jacobians", pose_point,
+      [](const auto& in, auto& out) {
+        se3_transform_points(components<12>(in, 0), components<3>(in, 12), components<3>(out, 0), components<18>(out, 3),
+                             components<9>(out, 21));
+      },
+      [](const auto& in, auto& out, std::size_t i) {
+        const auto g = pose_at(in, i);
+        const V3<T> p = vec3_at(in, i, 12);
+        put_vec3(out, i, V3<T>(g.R * p + g.p));
+        const Eigen::Matrix<T, 3, 6> J = reference::se3_transform_jacobian_g<T>(g, p);
+        for (int k = 0; k < 18; ++k) out(i, 3 + k) = J(k / 6, k % 6);
+        put_matrix<T, 3>(out, i, g.R, 21);
+      });
+  auto two_rot = [](std::size_t n, std::uint64_t s) { return join(random_rotations<T>(n, s), random_rotations<T>(n, s + 1)); };
+  register_tangent_op<T, 18, 18>(
+      "so3_compose_jacobian", two_rot,
+      [](const auto& in, auto& out) {
+        so3_compose(components<9>(in, 0), components<9>(in, 9), components<9>(out, 0), components<9>(out, 9));
+      },
+      [](const auto& in, auto& out, std::size_t i) {
+        const M3<T> B = mat3_at(in, i, 9);
+        put_matrix<T, 3>(out, i, M3<T>(mat3_at(in, i) * B));
+        put_matrix<T, 3>(out, i, reference::so3_compose_jacobian_a<T>(B), 9);
+      });
+  auto two_poses = [](std::size_t n, std::uint64_t s) {
+    return join(join(random_rotations<T>(n, s), random_points<T>(n, s + 1)), join(random_rotations<T>(n, s + 2), random_points<T>(n, s + 3)));
+  };
+  register_tangent_op<T, 24, 48>(
+      "se3_compose_jacobian", two_poses,
+      [](const auto& in, auto& out) {
+        se3_compose(components<12>(in, 0), components<12>(in, 12), components<12>(out, 0), components<36>(out, 12));
+      },
+      [](const auto& in, auto& out, std::size_t i) {
+        const auto b = pose_at(in, i, 12);
+        put_pose(out, i, reference::se3_compose<T>(pose_at(in, i), b));
+        put_matrix<T, 6>(out, i, reference::se3_compose_jacobian_a<T>(b), 12);
+      });
+  auto rot = [](std::size_t n, std::uint64_t s) { return random_rotations<T>(n, s); };
+  register_tangent_op<T, 9, 18>(
+      "so3_inverse_jacobian", rot, [](const auto& in, auto& out) { so3_inverse(in, components<9>(out, 0), components<9>(out, 9)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const M3<T> R = mat3_at(in, i);
+        put_matrix<T, 3>(out, i, M3<T>(R.transpose()));
+        put_matrix<T, 3>(out, i, reference::so3_inverse_jacobian<T>(R), 9);
+      });
+  auto poses = [](std::size_t n, std::uint64_t s) { return join(random_rotations<T>(n, s), random_points<T>(n, s + 1)); };
+  register_tangent_op<T, 12, 48>(
+      "se3_inverse_jacobian", poses, [](const auto& in, auto& out) { se3_inverse(in, components<12>(out, 0), components<36>(out, 12)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const auto g = pose_at(in, i);
+        put_pose(out, i, reference::se3_inverse<T>(g));
+        put_matrix<T, 6>(out, i, reference::se3_inverse_jacobian<T>(g), 12);
+      });
+  auto phi = [](std::size_t n, std::uint64_t s) { return random_rotation_vectors<T>(n, s); };
+  register_tangent_op<T, 3, 18>(
+      "so3_exp_jacobian", phi, [](const auto& in, auto& out) { so3_exp(in, components<9>(out, 0), components<9>(out, 9)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const V3<T> p = vec3_at(in, i);
+        put_matrix<T, 3>(out, i, M3<T>(reference::so3_exp<T>(p)));
+        put_matrix<T, 3>(out, i, reference::so3_right_jacobian<T>(p), 9);
+      });
+  auto xi = [](std::size_t n, std::uint64_t s) { return join(random_points<T>(n, s + 1), random_rotation_vectors<T>(n, s)); };
+  register_tangent_op<T, 6, 48>(
+      "se3_exp_jacobian", xi, [](const auto& in, auto& out) { se3_exp(in, components<12>(out, 0), components<36>(out, 12)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const V6 x = vector_at<T, 6>(in, i);
+        put_pose(out, i, reference::se3_exp<T>(x));
+        put_matrix<T, 6>(out, i, reference::se3_right_jacobian<T>(x), 12);
+      });
+  register_tangent_op<T, 9, 12>(
+      "so3_log_jacobian", rot, [](const auto& in, auto& out) { so3_log(in, components<3>(out, 0), components<9>(out, 3)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const V3<T> p = reference::so3_log<T>(mat3_at(in, i));
+        put_vec3(out, i, p);
+        put_matrix<T, 3>(out, i, reference::so3_right_jacobian_inv<T>(p), 3);
+      });
+  register_tangent_op<T, 12, 42>(
+      "se3_log_jacobian", poses, [](const auto& in, auto& out) { se3_log(in, components<6>(out, 0), components<36>(out, 6)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const V6 x = reference::se3_log<T>(pose_at(in, i));
+        put_vector<T, 6>(out, i, x);
+        put_matrix<T, 6>(out, i, reference::se3_right_jacobian_inv<T>(x), 6);
+      });
+}
+
 }  // namespace
 
 RIGIDBATCH_BENCHMARKS(tangent) {
@@ -259,6 +366,8 @@ RIGIDBATCH_BENCHMARKS(tangent) {
   register_plus_minus_between<double>();
   register_remaining_tangent_ops<float>();
   register_remaining_tangent_ops<double>();
+  register_group_jacobians<float>();
+  register_group_jacobians<double>();
 }
 
 }  // namespace rigidbatch::bench

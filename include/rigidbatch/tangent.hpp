@@ -9,7 +9,11 @@
 // Tangent vectors of SO(3) are rotation vectors phi (vec3); those of SE(3) are twists in this
 // library's order (v, w) (rho first, then phi: se3_exp's coordinates). Jacobians are stored
 // row-major as planes, entry (i, j) in plane n i + j: mat3 (9 planes) for SO(3), mat6 (36) for
-// SE(3).
+// SE(3), mat3x6 (18, entry (i, j) in plane 6 i + j) for a point with respect to a pose.
+//
+// The overloads of so3.hpp's and se3.hpp's functions that also return Jacobians (so3_apply,
+// se3_transform_points, so3_compose, ..., se3_log with more outputs) are declared here: include
+// this header for them.
 //
 // All functions throw rigidbatch::error, before writing anything, when views differ in size, a
 // plane is null while the size is not 0, or outputs overlap each other or partly overlap an input.
@@ -112,6 +116,47 @@ void se3_between(const_pose_view<float> Z, const_pose_view<float> Xi, const_pose
                  mat6_view<float> J_i, mat6_view<float> J_j);
 void se3_between(const_pose_view<double> Z, const_pose_view<double> Xi, const_pose_view<double> Xj,
                  twist_view<double> r, mat6_view<double> J_i, mat6_view<double> J_j);
+
+// ---- acting on a point, compose, inverse, exp and log, with their Jacobians --------------------------
+// Each writes the value of the plain function of so3.hpp / se3.hpp and, in the same pass, its
+// Jacobians in the right-perturbation convention above.
+//
+// q = R p (so3_apply) and q = g p = R p + t (se3_transform_points), with
+//   J_R = dq/dR = -R hat(p) (3x3),   J_g = dq/dg = [R, -R hat(p)] (3x6, columns (v, w)),   J_p = dq/dp = R.
+// (R exp(d) p ~ R p + R (d x p); a point's tangent is its own increment, q(p + d) = q(p) + R d.)
+void so3_apply(const_rot3_view<float> R, const_vec3_view<float> p, vec3_view<float> q, mat3_view<float> J_R,
+               mat3_view<float> J_p);
+void so3_apply(const_rot3_view<double> R, const_vec3_view<double> p, vec3_view<double> q, mat3_view<double> J_R,
+               mat3_view<double> J_p);
+void se3_transform_points(const_pose_view<float> g, const_vec3_view<float> p, vec3_view<float> q,
+                          mat3x6_view<float> J_g, mat3_view<float> J_p);
+void se3_transform_points(const_pose_view<double> g, const_vec3_view<double> p, vec3_view<double> q,
+                          mat3x6_view<double> J_g, mat3_view<double> J_p);
+
+// C = A B (so3_compose, se3_compose) with J_A = dC/dA = Ad_{B^{-1}} (SE(3); B^T for SO(3)), since
+// (A exp(d)) B = A B exp(Ad_{B^{-1}} d). The Jacobian with respect to B is the identity (A (B exp(d))
+// = (A B) exp(d)) and is not written.
+// X^{-1} (so3_inverse, se3_inverse) with J = -Ad_X (-R for SO(3)): (X exp(d))^{-1} = X^{-1} exp(-Ad_X d).
+// exp(tau) (so3_exp, se3_exp) with J = Jr(tau), exactly the value of so3_right_jacobian /
+// se3_right_jacobian, from the same Rodrigues coefficients as the exp.
+// tau = log(X) (so3_log, se3_log, t in [0, pi]) with J = Jr^{-1}(tau) at the tau returned (at
+// t = pi exactly the log has two values and J follows the one returned).
+void so3_compose(const_rot3_view<float> A, const_rot3_view<float> B, rot3_view<float> R, mat3_view<float> J_A);
+void so3_compose(const_rot3_view<double> A, const_rot3_view<double> B, rot3_view<double> R, mat3_view<double> J_A);
+void se3_compose(const_pose_view<float> a, const_pose_view<float> b, pose_view<float> c, mat6_view<float> J_a);
+void se3_compose(const_pose_view<double> a, const_pose_view<double> b, pose_view<double> c, mat6_view<double> J_a);
+void so3_inverse(const_rot3_view<float> R, rot3_view<float> Rinv, mat3_view<float> J);
+void so3_inverse(const_rot3_view<double> R, rot3_view<double> Rinv, mat3_view<double> J);
+void se3_inverse(const_pose_view<float> g, pose_view<float> ginv, mat6_view<float> J);
+void se3_inverse(const_pose_view<double> g, pose_view<double> ginv, mat6_view<double> J);
+void so3_exp(const_vec3_view<float> phi, rot3_view<float> R, mat3_view<float> J);
+void so3_exp(const_vec3_view<double> phi, rot3_view<double> R, mat3_view<double> J);
+void se3_exp(const_twist_view<float> xi, pose_view<float> g, mat6_view<float> J);
+void se3_exp(const_twist_view<double> xi, pose_view<double> g, mat6_view<double> J);
+void so3_log(const_rot3_view<float> R, vec3_view<float> phi, mat3_view<float> J);
+void so3_log(const_rot3_view<double> R, vec3_view<double> phi, mat3_view<double> J);
+void se3_log(const_pose_view<float> g, twist_view<float> xi, mat6_view<float> J);
+void se3_log(const_pose_view<double> g, twist_view<double> xi, mat6_view<double> J);
 
 }  // namespace rigidbatch
 #pragma GCC visibility pop

@@ -2,7 +2,9 @@
 // The tangent-space operations as the driver sees them: rotation vectors 3 planes, twists 6,
 // rotations 9, poses 12, Jacobians 9 (3x3) or 36 (6x6), row-major.
 #include "driver/op_shape.hpp"
+#include "tangent/action.hpp"
 #include "tangent/between.hpp"
+#include "tangent/group_jacobians.hpp"
 #include "tangent/plus_minus.hpp"
 #include "tangent/se3_jacobians.hpp"
 #include "tangent/so3_jacobians.hpp"
@@ -81,6 +83,48 @@ struct se3_between_op : op_shape<36, 78> {
   template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
     se3_between(in, in + 12, in + 24, out, out + 6);
   }
+};
+
+// A point moved by a rotation or a pose, with its Jacobians: R (or g), p in; q, J_R (or J_g), J_p.
+struct so3_apply_jacobians_op : op_shape<12, 21> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    so3_apply_jacobians(in, in + 9, out, out + 3);
+  }
+};
+struct se3_transform_points_jacobians_op : op_shape<15, 30> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    se3_transform_point_jacobians(in, in + 12, out, out + 3);
+  }
+};
+
+// Compose, inverse, exp and log with the Jacobian (planes after the value's).
+struct so3_compose_jacobian_op : op_shape<18, 18> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    so3_compose_jacobian(in, in + 9, out, out + 9);
+  }
+};
+struct se3_compose_jacobian_op : op_shape<24, 48> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    se3_compose_jacobian(in, in + 12, out, out + 12);
+  }
+};
+struct so3_inverse_jacobian_op : op_shape<9, 18> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { so3_inverse_jacobian(in, out, out + 9); }
+};
+struct se3_inverse_jacobian_op : op_shape<12, 48> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { se3_inverse_jacobian(in, out, out + 12); }
+};
+struct so3_exp_jacobian_op : op_shape<3, 18> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { so3_exp_jacobian(in, out, out + 9); }
+};
+struct se3_exp_jacobian_op : op_shape<6, 48> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { se3_exp_jacobian(in, out, out + 12); }
+};
+struct so3_log_jacobian_op : op_shape<9, 12> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { so3_log_jacobian(in, out, out + 3); }
+};
+struct se3_log_jacobian_op : op_shape<12, 42> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { se3_log_jacobian(in, out, out + 6); }
 };
 
 }  // namespace rigidbatch::detail

@@ -29,6 +29,7 @@ _FIXED = {
     "mat4": [((4, 4), None)],
     "adjoint": [((6, 6), None)],
     "mat6": [((6, 6), None)],
+    "mat3x6": [((3, 6), None)],
 }
 
 DESCRIPTIONS = {
@@ -43,6 +44,7 @@ DESCRIPTIONS = {
     "mat4": "4x4 matrices",
     "adjoint": "6x6 adjoint matrices",
     "mat6": "6x6 matrices",
+    "mat3x6": "3x6 matrices",
     "quat": "x y z w (scalar_first=True: w x y z)",
     "tq": "tx ty tz qx qy qz qw (scalar_first=True: tx ty tz qw qx qy qz)",
 }

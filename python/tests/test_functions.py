@@ -432,3 +432,69 @@ def test_se3_plus_minus_between(rng, dtype):
     close(r2, r, dtype, scale=0)
     close(Jj, rb.se3_right_jacobian_inv(r2), dtype, scale=4)
     close(Ji, -f64(Jj) @ ref.adjoint(np.linalg.inv(f64(Xj)) @ f64(Xd)), dtype, scale=400)
+
+
+@covers("so3_apply", "se3_transform_points")
+def test_action_jacobians(rng, dtype):
+    R = SR.from_rotvec(random_rotvecs(rng, 100, np.float64)).as_matrix()
+    g = ref.random_poses(rng, 100, np.float64)
+    p = rng.normal(size=(100, 3)) * 5
+    Rd, gd, pd = R.astype(dtype), g.astype(dtype), p.astype(dtype)
+    q, JR, Jp = rb.so3_apply(Rd, pd, jacobians=True)
+    close(q, rb.so3_apply(Rd, pd), dtype, scale=0)
+    close(JR, -f64(Rd) @ ref.hat(f64(pd)), dtype, scale=8)
+    close(Jp, Rd, dtype, scale=0)
+    q, Jg, Jp = rb.se3_transform_points(gd, pd, jacobians=True)
+    assert Jg.shape == (100, 3, 6)
+    close(q, rb.se3_transform_points(gd, pd), dtype, scale=0)
+    close(Jg[:, :, :3], gd[:, :3, :3], dtype, scale=0)
+    close(Jg[:, :, 3:], -f64(gd[:, :3, :3]) @ ref.hat(f64(pd)), dtype, scale=8)
+    close(Jp, gd[:, :3, :3], dtype, scale=0)
+    if dtype == np.float64:
+        # First order: (g exp(d)) p - g p ~ J_g d.
+        d = rng.normal(size=(100, 6)) * 1e-6
+        moved = ref.mv(g @ ref.se3_exp(d), np.concatenate([p, np.ones((100, 1))], axis=1))[:, :3]
+        close((moved - ref.mv(g[:, :3, :3], p) - g[:, :3, 3]) / 1e-6, ref.mv(Jg, d) / 1e-6, np.float32, scale=1e3)
+
+
+@covers("so3_compose", "so3_inverse", "so3_exp", "so3_log")
+def test_so3_group_jacobians(rng, dtype):
+    A = SR.from_rotvec(random_rotvecs(rng, 100, np.float64)).as_matrix().astype(dtype)
+    B = SR.from_rotvec(random_rotvecs(rng, 100, np.float64)).as_matrix().astype(dtype)
+    C, JA = rb.so3_compose(A, B, jacobians=True)
+    close(C, rb.so3_compose(A, B), dtype, scale=0)
+    close(JA, np.swapaxes(B, 1, 2), dtype, scale=0)
+    Ainv, J = rb.so3_inverse(A, jacobians=True)
+    close(Ainv, np.swapaxes(A, 1, 2), dtype, scale=0)
+    close(J, -f64(A), dtype, scale=0)
+    phi = random_rotvecs(rng, 100, np.float64, max_angle=3.0).astype(dtype)
+    R, Jr = rb.so3_exp(phi, jacobians=True)
+    close(R, rb.so3_exp(phi), dtype, scale=0)
+    close(Jr, rb.so3_right_jacobian(phi), dtype, scale=0)
+    back, Jl = rb.so3_log(R, jacobians=True)
+    close(back, rb.so3_log(R), dtype, scale=0)
+    close(Jl, rb.so3_right_jacobian_inv(back), dtype, scale=0)
+    # log(exp(phi)) = phi: the Jacobians are inverses of each other.
+    close(f64(Jl) @ f64(Jr), np.broadcast_to(np.eye(3), Jr.shape), dtype, scale=64)
+
+
+@covers("se3_compose", "se3_inverse", "se3_exp", "se3_log")
+def test_se3_group_jacobians(rng, dtype):
+    a, b = ref.random_poses(rng, 100, dtype), ref.random_poses(rng, 100, dtype)
+    c, Ja = rb.se3_compose(a, b, jacobians=True)
+    close(c, rb.se3_compose(a, b), dtype, scale=0)
+    close(Ja, ref.adjoint(np.linalg.inv(f64(b))), dtype, scale=64)
+    ainv, J = rb.se3_inverse(a, jacobians=True)
+    close(ainv, rb.se3_inverse(a), dtype, scale=0)
+    close(J, -ref.adjoint(f64(a)), dtype, scale=16)
+    # d(a a^-1)/da = J_a(a, a^-1) + J_inv(a) = 0.
+    _, Jc = rb.se3_compose(a, ainv, jacobians=True)
+    close(f64(Jc) + f64(J), np.zeros_like(f64(J)), dtype, scale=400)
+    xi = tangent_twists(rng, 100).astype(dtype)
+    g, Jr = rb.se3_exp(xi, jacobians=True)
+    close(g, rb.se3_exp(xi), dtype, scale=0)
+    close(Jr, rb.se3_right_jacobian(xi), dtype, scale=0)
+    back, Jl = rb.se3_log(g, jacobians=True)
+    close(back, rb.se3_log(g), dtype, scale=0)
+    close(Jl, rb.se3_right_jacobian_inv(back), dtype, scale=0)
+

@@ -161,6 +161,40 @@ Mat6<T> se3_rplus_jacobian_x(const Vec6<T>& tau) {
   return se3_adjoint(se3_inverse(se3_exp(tau)));
 }
 
+// ---- Jacobians of acting on a point, compose, inverse, exp and log ----------------------------------
+
+// q = R p: dq/dR = -R hat(p); q = g p: dq/dg = [R, -R hat(p)] (3x6, (v, w)); dq/dp = R for both.
+template <class T>
+Mat3<T> so3_apply_jacobian_r(const Mat3<T>& R, const Vec3<T>& p) {
+  return -R * hat(p);
+}
+template <class T>
+Eigen::Matrix<T, 3, 6> se3_transform_jacobian_g(const Pose<T>& g, const Vec3<T>& p) {
+  Eigen::Matrix<T, 3, 6> J;
+  J.template block<3, 3>(0, 0) = g.R;
+  J.template block<3, 3>(0, 3) = -g.R * hat(p);
+  return J;
+}
+
+// d(A B)/dA = Ad_{B^{-1}} (B^T for SO(3)); d(X^{-1})/dX = -Ad_X (-R); d exp/dtau = Jr(tau);
+// d log(X)/dX = Jr^{-1}(log X).
+template <class T>
+Mat3<T> so3_compose_jacobian_a(const Mat3<T>& B) {
+  return B.transpose();
+}
+template <class T>
+Mat6<T> se3_compose_jacobian_a(const Pose<T>& b) {
+  return se3_adjoint(se3_inverse(b));
+}
+template <class T>
+Mat3<T> so3_inverse_jacobian(const Mat3<T>& R) {
+  return -R;
+}
+template <class T>
+Mat6<T> se3_inverse_jacobian(const Pose<T>& g) {
+  return -se3_adjoint(g);
+}
+
 // ---- between factors ----------------------------------------------------------------------------------
 
 // r = log(Z^{-1} Xi^{-1} Xj); dr/dXi = -Jr^{-1}(r) Ad_{Xj^{-1} Xi}, dr/dXj = Jr^{-1}(r).
