@@ -248,11 +248,12 @@ void register_remaining_tangent_ops() {
       });
 }
 
-// Acting on a point, compose, inverse, exp and log with their Jacobians (fused): the reference
-// loop evaluates the value and the Jacobian's closed form.
+// Acting on a point, compose, inverse, exp and log with their Jacobians (fused), and whitened
+// between factors: the reference loop evaluates the value and the Jacobian's closed form.
 template <class T>
 void register_group_jacobians() {
   using V6 = Eigen::Matrix<T, 6, 1>;
+  using M6 = Eigen::Matrix<T, 6, 6>;
   auto rot_point = [](std::size_t n, std::uint64_t s) { return join(random_rotations<T>(n, s), random_points<T>(n, s + 1)); };
   register_tangent_op<T, 12, 21>(
       "so3_apply_jacobians", rot_point,
@@ -353,6 +354,80 @@ void register_group_jacobians() {
         put_vector<T, 6>(out, i, x);
         put_matrix<T, 6>(out, i, reference::se3_right_jacobian_inv<T>(x), 6);
       });
+
+  // Whitened factors: the factors of the between rows, then an upper-triangular L per factor
+  // (diagonal 1..2, above it 0.1); the shared rows use the first factor's L for all.
+  auto whitened = [](std::size_t n, std::uint64_t s) {
+    const auto f = random_factors<T>(n, s);
+    soa_batch<T, 72> out(n);
+    for (std::size_t k = 0; k < 36; ++k) std::copy(f.plane(k), f.plane(k) + n, out.plane(k));
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) out(i, 36 + 6 * a + b) = a == b ? T(1 + (i % 7) / T(7)) : a < b ? T(0.1) : T(0);
+    return out;
+  };
+  auto whiten_ref = [](const auto& in, auto& out, std::size_t i, const M6& L) {
+    const auto f = reference::se3_between<T>(pose_at(in, i), pose_at(in, i, 12), pose_at(in, i, 24));
+    put_vector<T, 6>(out, i, V6(L * f.r));
+    put_matrix<T, 6>(out, i, M6(L * f.J_i), 6);
+    put_matrix<T, 6>(out, i, M6(L * f.J_j), 42);
+  };
+  auto L_at = [](const auto& in, std::size_t i) {
+    M6 L;
+    for (int k = 0; k < 36; ++k) L(k / 6, k % 6) = in(i, 36 + k);
+    return L;
+  };
+  register_tangent_op<T, 72, 78>(
+      "se3_between_whitened", whitened,
+      [](const auto& in, auto& out) {
+        se3_between_whitened(components<12>(in, 0), components<12>(in, 12), components<12>(in, 24), components<36>(in, 36),
+                             components<6>(out, 0), components<36>(out, 6), components<36>(out, 42));
+      },
+      [=](const auto& in, auto& out, std::size_t i) { whiten_ref(in, out, i, L_at(in, i)); });
+  register_tangent_op<T, 72, 78>(
+      "se3_between_whitened_one", whitened,
+      [](const auto& in, auto& out) {
+        T L[36];
+        for (std::size_t k = 0; k < 36; ++k) L[k] = in(0, 36 + k);
+        se3_between_whitened(components<12>(in, 0), components<12>(in, 12), components<12>(in, 24), L, components<6>(out, 0),
+                             components<36>(out, 6), components<36>(out, 42));
+      },
+      [=](const auto& in, auto& out, std::size_t i) { whiten_ref(in, out, i, L_at(in, 0)); });
+  // SO(3): the rotations of the same factors and the rotation block of L.
+  auto whitened3 = [](std::size_t n, std::uint64_t s) {
+    const auto f = random_factors<T>(n, s);
+    soa_batch<T, 36> out(n);
+    for (std::size_t j = 0; j < 3; ++j)
+      for (std::size_t k = 0; k < 9; ++k) std::copy(f.plane(12 * j + k), f.plane(12 * j + k) + n, out.plane(9 * j + k));
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) out(i, 27 + 3 * a + b) = a == b ? T(1 + (i % 7) / T(7)) : a < b ? T(0.1) : T(0);
+    return out;
+  };
+  auto whiten3_ref = [](const auto& in, auto& out, std::size_t i, std::size_t l) {
+    M3<T> L;
+    for (int k = 0; k < 9; ++k) L(k / 3, k % 3) = in(l, 27 + k);
+    const auto f = reference::so3_between<T>(mat3_at(in, i), mat3_at(in, i, 9), mat3_at(in, i, 18));
+    put_vec3(out, i, V3<T>(L * f.r));
+    put_matrix<T, 3>(out, i, M3<T>(L * f.J_i), 3);
+    put_matrix<T, 3>(out, i, M3<T>(L * f.J_j), 12);
+  };
+  register_tangent_op<T, 36, 21>(
+      "so3_between_whitened", whitened3,
+      [](const auto& in, auto& out) {
+        so3_between_whitened(components<9>(in, 0), components<9>(in, 9), components<9>(in, 18), components<9>(in, 27),
+                             components<3>(out, 0), components<9>(out, 3), components<9>(out, 12));
+      },
+      [=](const auto& in, auto& out, std::size_t i) { whiten3_ref(in, out, i, i); });
+  register_tangent_op<T, 36, 21>(
+      "so3_between_whitened_one", whitened3,
+      [](const auto& in, auto& out) {
+        T L[9];
+        for (std::size_t k = 0; k < 9; ++k) L[k] = in(0, 27 + k);
+        so3_between_whitened(components<9>(in, 0), components<9>(in, 9), components<9>(in, 18), L, components<3>(out, 0),
+                             components<9>(out, 3), components<9>(out, 12));
+      },
+      [=](const auto& in, auto& out, std::size_t i) { whiten3_ref(in, out, i, 0); });
 }
 
 }  // namespace

@@ -158,5 +158,31 @@ void so3_log(const_rot3_view<double> R, vec3_view<double> phi, mat3_view<double>
 void se3_log(const_pose_view<float> g, twist_view<float> xi, mat6_view<float> J);
 void se3_log(const_pose_view<double> g, twist_view<double> xi, mat6_view<double> J);
 
+// ---- whitened between factors -------------------------------------------------------------------------
+// so3_between / se3_between with residual and Jacobians whitened by a square-root information
+// matrix L (Omega = L^T L): r_w = L r, J_i,w = L J_i, J_j,w = L J_j, in the same pass, so that
+// |r_w|^2 = r^T Omega r is the factor's cost. L is 3x3 (SO(3)) or 6x6 (SE(3)) in (v, w) order,
+// row-major, and is read as a full matrix: an upper-triangular Cholesky factor of Omega is passed
+// with its zeros. One L per factor (a mat3 / mat6 view), or one for every factor (an array, the
+// overloads taking const T (&L)[9] / [36]).
+void so3_between_whitened(const_rot3_view<float> Z, const_rot3_view<float> Ri, const_rot3_view<float> Rj,
+                          const_mat3_view<float> L, vec3_view<float> r, mat3_view<float> J_i, mat3_view<float> J_j);
+void so3_between_whitened(const_rot3_view<double> Z, const_rot3_view<double> Ri, const_rot3_view<double> Rj,
+                          const_mat3_view<double> L, vec3_view<double> r, mat3_view<double> J_i,
+                          mat3_view<double> J_j);
+void so3_between_whitened(const_rot3_view<float> Z, const_rot3_view<float> Ri, const_rot3_view<float> Rj,
+                          const float (&L)[9], vec3_view<float> r, mat3_view<float> J_i, mat3_view<float> J_j);
+void so3_between_whitened(const_rot3_view<double> Z, const_rot3_view<double> Ri, const_rot3_view<double> Rj,
+                          const double (&L)[9], vec3_view<double> r, mat3_view<double> J_i, mat3_view<double> J_j);
+void se3_between_whitened(const_pose_view<float> Z, const_pose_view<float> Xi, const_pose_view<float> Xj,
+                          const_mat6_view<float> L, twist_view<float> r, mat6_view<float> J_i, mat6_view<float> J_j);
+void se3_between_whitened(const_pose_view<double> Z, const_pose_view<double> Xi, const_pose_view<double> Xj,
+                          const_mat6_view<double> L, twist_view<double> r, mat6_view<double> J_i,
+                          mat6_view<double> J_j);
+void se3_between_whitened(const_pose_view<float> Z, const_pose_view<float> Xi, const_pose_view<float> Xj,
+                          const float (&L)[36], twist_view<float> r, mat6_view<float> J_i, mat6_view<float> J_j);
+void se3_between_whitened(const_pose_view<double> Z, const_pose_view<double> Xi, const_pose_view<double> Xj,
+                          const double (&L)[36], twist_view<double> r, mat6_view<double> J_i, mat6_view<double> J_j);
+
 }  // namespace rigidbatch
 #pragma GCC visibility pop

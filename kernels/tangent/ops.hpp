@@ -8,6 +8,7 @@
 #include "tangent/plus_minus.hpp"
 #include "tangent/se3_jacobians.hpp"
 #include "tangent/so3_jacobians.hpp"
+#include "tangent/whitening.hpp"
 
 namespace rigidbatch::detail {
 
@@ -125,6 +126,28 @@ struct so3_log_jacobian_op : op_shape<9, 12> {
 };
 struct se3_log_jacobian_op : op_shape<12, 42> {
   template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) { se3_log_jacobian(in, out, out + 6); }
+};
+
+// Whitened between factors: Z, Xi, Xj, then L per factor (in) or for all (uniform); r, J_i, J_j.
+struct so3_between_whitened_op : op_shape<36, 21> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    so3_between_whitened(in, in + 9, in + 18, in + 27, out, out + 3);
+  }
+};
+struct so3_between_whitened_one_op : op_shape<27, 21, 9> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B* L, B* out) {
+    so3_between_whitened(in, in + 9, in + 18, L, out, out + 3);
+  }
+};
+struct se3_between_whitened_op : op_shape<72, 78> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B*, B* out) {
+    se3_between_whitened(in, in + 12, in + 24, in + 36, out, out + 6);
+  }
+};
+struct se3_between_whitened_one_op : op_shape<36, 78, 36> {
+  template <class B> RB_KERNEL static void apply(const B* in, const B* L, B* out) {
+    se3_between_whitened(in, in + 12, in + 24, L, out, out + 6);
+  }
 };
 
 }  // namespace rigidbatch::detail

@@ -498,3 +498,41 @@ def test_se3_group_jacobians(rng, dtype):
     close(back, rb.se3_log(g), dtype, scale=0)
     close(Jl, rb.se3_right_jacobian_inv(back), dtype, scale=0)
 
+
+def upper_roots(rng, n, k):
+    L = np.triu(rng.uniform(-2, 2, size=(n, k, k)))
+    idx = np.arange(k)
+    L[:, idx, idx] = rng.uniform(0.5, 3, size=(n, k))
+    return L
+
+
+@covers("so3_between_whitened", "se3_between_whitened")
+def test_between_whitened(rng, dtype):
+    X, Z = ref.random_poses(rng, 100, np.float64), ref.random_poses(rng, 100, np.float64)
+    tau = tangent_twists(rng, 100) * 0.03
+    Xd, Zd = X.astype(dtype), Z.astype(dtype)
+    Xj = rb.se3_compose(rb.se3_compose(Xd, Zd), rb.se3_exp(tau.astype(dtype)))
+    r, Ji, Jj = rb.se3_between(Zd, Xd, Xj, jacobians=True)
+    L = upper_roots(rng, 100, 6).astype(dtype)
+    rw, Jwi, Jwj = rb.se3_between_whitened(Zd, Xd, Xj, L)
+    close(rw, ref.mv(f64(L), f64(r)), dtype, scale=64)
+    close(Jwi, f64(L) @ f64(Ji), dtype, scale=400)
+    close(Jwj, f64(L) @ f64(Jj), dtype, scale=64)
+    # A shared L ((6, 6)) is the same L in every factor.
+    shared = rb.se3_between_whitened(Zd, Xd, Xj, L[0])
+    per_factor = rb.se3_between_whitened(Zd, Xd, Xj, np.ascontiguousarray(np.broadcast_to(L[0], L.shape)))
+    for s, f in zip(shared, per_factor):
+        close(s, f, dtype, scale=0)
+    # The cost |r_w|^2 = r^T (L^T L) r.
+    cost = np.sum(f64(rw) ** 2, axis=1)
+    omega = np.swapaxes(f64(L), 1, 2) @ f64(L)
+    close(cost, np.einsum("ni,nij,nj->n", f64(r), omega, f64(r)), dtype, scale=64)
+    Ri, Rz, Rj = Xd[:, :3, :3], Zd[:, :3, :3], np.ascontiguousarray(Xj[:, :3, :3])
+    Ri, Rz = np.ascontiguousarray(Ri), np.ascontiguousarray(Rz)
+    s, Ki, Kj = rb.so3_between(Rz, Ri, Rj, jacobians=True)
+    L3 = upper_roots(rng, 100, 3).astype(dtype)
+    sw, Kwi, Kwj = rb.so3_between_whitened(Rz, Ri, Rj, L3)
+    close(sw, ref.mv(f64(L3), f64(s)), dtype, scale=16)
+    close(Kwi, f64(L3) @ f64(Ki), dtype, scale=16)
+    close(Kwj, f64(L3) @ f64(Kj), dtype, scale=16)
+    close(rb.so3_between_whitened(Rz, Ri, Rj, L3[1])[0], ref.mv(f64(L3[1]), f64(s)), dtype, scale=16)
