@@ -71,6 +71,7 @@ soa_batch<T, 3> point_inputs(std::size_t n, std::uint64_t seed) {
 template <class T>
 soa_batch<T, 3> rotation_vector_inputs(std::size_t n, std::uint64_t seed) {
   const auto edges = jacobian_edge_rotation_vectors();
+  if (n < 2 * edges.size()) return random_rotation_vectors<T>(n, pi_ld, seed);
   return concat(to_batch<T>(edges), random_rotation_vectors<T>(n - edges.size(), pi_ld, seed));
 }
 
@@ -82,11 +83,12 @@ V3 log_like(const M3& R, const V3& got) {
   return want.norm() > pi_ld - 1e-3L && (got + want).norm() < (got - want).norm() ? V3(-want) : want;
 }
 // Rotations for the logs: exp of every edge rotation vector (0, tiny, series switches, near and at
-// pi) rounded to T, then random ones (some near pi).
+// pi) rounded to T, then random ones (some near pi); random only when n leaves no room.
 template <class T>
 soa_batch<T, 9> log_rotation_inputs(std::size_t n, std::uint64_t seed) {
   std::vector<M3> edges;
   for (const V3& phi : jacobian_edge_rotation_vectors()) edges.push_back(ref::so3_exp(phi));
+  if (n < 2 * edges.size()) return random_rotations<T>(n, seed);
   return concat(to_batch<T>(edges), random_rotations<T>(n - edges.size(), seed));
 }
 
@@ -227,7 +229,8 @@ void check_se3_group_jacobians(const std::string& isa) {
   // every edge twist, then random poses.
   std::vector<Pose> rigid;
   for (const Vec6& x : edge_twists()) rigid.push_back(ref::se3_exp(x));
-  const auto b = concat(batch_of<T, 12>(rigid), random_poses<T>(n - rigid.size(), 41));
+  const auto b = n < 2 * rigid.size() ? random_poses<T>(n, 41)
+                                      : concat(batch_of<T, 12>(rigid), random_poses<T>(n - rigid.size(), 41));
   const auto ab = join(pose_inputs<T>(n, 40), b);
   auto compose_k = [](const auto& in, auto& out) {
     se3_compose(components<12>(in, 0), components<12>(in, 12), components<12>(out, 0), components<36>(out, 12));
