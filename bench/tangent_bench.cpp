@@ -248,6 +248,188 @@ void register_remaining_tangent_ops() {
       });
 }
 
+// Acting on a point, compose, inverse, exp and log with their Jacobians (fused), and whitened
+// between factors: the reference loop evaluates the value and the Jacobian's closed form.
+template <class T>
+void register_group_jacobians() {
+  using V6 = Eigen::Matrix<T, 6, 1>;
+  using M6 = Eigen::Matrix<T, 6, 6>;
+  auto rot_point = [](std::size_t n, std::uint64_t s) { return join(random_rotations<T>(n, s), random_points<T>(n, s + 1)); };
+  register_tangent_op<T, 12, 21>(
+      "so3_apply_jacobians", rot_point,
+      [](const auto& in, auto& out) {
+        so3_apply(components<9>(in, 0), components<3>(in, 9), components<3>(out, 0), components<9>(out, 3), components<9>(out, 12));
+      },
+      [](const auto& in, auto& out, std::size_t i) {
+        const M3<T> R = mat3_at(in, i);
+        const V3<T> p = vec3_at(in, i, 9);
+        put_vec3(out, i, V3<T>(R * p));
+        put_matrix<T, 3>(out, i, reference::so3_apply_jacobian_r<T>(R, p), 3);
+        put_matrix<T, 3>(out, i, R, 12);
+      });
+  auto pose_point = [](std::size_t n, std::uint64_t s) {
+    return join(join(random_rotations<T>(n, s), random_points<T>(n, s + 1)), random_points<T>(n, s + 2));
+  };
+  register_tangent_op<T, 15, 30>(
+      "se3_transform_points_jacobians", pose_point,
+      [](const auto& in, auto& out) {
+        se3_transform_points(components<12>(in, 0), components<3>(in, 12), components<3>(out, 0), components<18>(out, 3),
+                             components<9>(out, 21));
+      },
+      [](const auto& in, auto& out, std::size_t i) {
+        const auto g = pose_at(in, i);
+        const V3<T> p = vec3_at(in, i, 12);
+        put_vec3(out, i, V3<T>(g.R * p + g.p));
+        const Eigen::Matrix<T, 3, 6> J = reference::se3_transform_jacobian_g<T>(g, p);
+        for (int k = 0; k < 18; ++k) out(i, 3 + k) = J(k / 6, k % 6);
+        put_matrix<T, 3>(out, i, g.R, 21);
+      });
+  auto two_rot = [](std::size_t n, std::uint64_t s) { return join(random_rotations<T>(n, s), random_rotations<T>(n, s + 1)); };
+  register_tangent_op<T, 18, 18>(
+      "so3_compose_jacobian", two_rot,
+      [](const auto& in, auto& out) {
+        so3_compose(components<9>(in, 0), components<9>(in, 9), components<9>(out, 0), components<9>(out, 9));
+      },
+      [](const auto& in, auto& out, std::size_t i) {
+        const M3<T> B = mat3_at(in, i, 9);
+        put_matrix<T, 3>(out, i, M3<T>(mat3_at(in, i) * B));
+        put_matrix<T, 3>(out, i, reference::so3_compose_jacobian_a<T>(B), 9);
+      });
+  auto two_poses = [](std::size_t n, std::uint64_t s) {
+    return join(join(random_rotations<T>(n, s), random_points<T>(n, s + 1)), join(random_rotations<T>(n, s + 2), random_points<T>(n, s + 3)));
+  };
+  register_tangent_op<T, 24, 48>(
+      "se3_compose_jacobian", two_poses,
+      [](const auto& in, auto& out) {
+        se3_compose(components<12>(in, 0), components<12>(in, 12), components<12>(out, 0), components<36>(out, 12));
+      },
+      [](const auto& in, auto& out, std::size_t i) {
+        const auto b = pose_at(in, i, 12);
+        put_pose(out, i, reference::se3_compose<T>(pose_at(in, i), b));
+        put_matrix<T, 6>(out, i, reference::se3_compose_jacobian_a<T>(b), 12);
+      });
+  auto rot = [](std::size_t n, std::uint64_t s) { return random_rotations<T>(n, s); };
+  register_tangent_op<T, 9, 18>(
+      "so3_inverse_jacobian", rot, [](const auto& in, auto& out) { so3_inverse(in, components<9>(out, 0), components<9>(out, 9)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const M3<T> R = mat3_at(in, i);
+        put_matrix<T, 3>(out, i, M3<T>(R.transpose()));
+        put_matrix<T, 3>(out, i, reference::so3_inverse_jacobian<T>(R), 9);
+      });
+  auto poses = [](std::size_t n, std::uint64_t s) { return join(random_rotations<T>(n, s), random_points<T>(n, s + 1)); };
+  register_tangent_op<T, 12, 48>(
+      "se3_inverse_jacobian", poses, [](const auto& in, auto& out) { se3_inverse(in, components<12>(out, 0), components<36>(out, 12)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const auto g = pose_at(in, i);
+        put_pose(out, i, reference::se3_inverse<T>(g));
+        put_matrix<T, 6>(out, i, reference::se3_inverse_jacobian<T>(g), 12);
+      });
+  auto phi = [](std::size_t n, std::uint64_t s) { return random_rotation_vectors<T>(n, s); };
+  register_tangent_op<T, 3, 18>(
+      "so3_exp_jacobian", phi, [](const auto& in, auto& out) { so3_exp(in, components<9>(out, 0), components<9>(out, 9)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const V3<T> p = vec3_at(in, i);
+        put_matrix<T, 3>(out, i, M3<T>(reference::so3_exp<T>(p)));
+        put_matrix<T, 3>(out, i, reference::so3_right_jacobian<T>(p), 9);
+      });
+  auto xi = [](std::size_t n, std::uint64_t s) { return join(random_points<T>(n, s + 1), random_rotation_vectors<T>(n, s)); };
+  register_tangent_op<T, 6, 48>(
+      "se3_exp_jacobian", xi, [](const auto& in, auto& out) { se3_exp(in, components<12>(out, 0), components<36>(out, 12)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const V6 x = vector_at<T, 6>(in, i);
+        put_pose(out, i, reference::se3_exp<T>(x));
+        put_matrix<T, 6>(out, i, reference::se3_right_jacobian<T>(x), 12);
+      });
+  register_tangent_op<T, 9, 12>(
+      "so3_log_jacobian", rot, [](const auto& in, auto& out) { so3_log(in, components<3>(out, 0), components<9>(out, 3)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const V3<T> p = reference::so3_log<T>(mat3_at(in, i));
+        put_vec3(out, i, p);
+        put_matrix<T, 3>(out, i, reference::so3_right_jacobian_inv<T>(p), 3);
+      });
+  register_tangent_op<T, 12, 42>(
+      "se3_log_jacobian", poses, [](const auto& in, auto& out) { se3_log(in, components<6>(out, 0), components<36>(out, 6)); },
+      [](const auto& in, auto& out, std::size_t i) {
+        const V6 x = reference::se3_log<T>(pose_at(in, i));
+        put_vector<T, 6>(out, i, x);
+        put_matrix<T, 6>(out, i, reference::se3_right_jacobian_inv<T>(x), 6);
+      });
+
+  // Whitened factors: the factors of the between rows, then an upper-triangular L per factor
+  // (diagonal 1..2, above it 0.1); the shared rows use the first factor's L for all.
+  auto whitened = [](std::size_t n, std::uint64_t s) {
+    const auto f = random_factors<T>(n, s);
+    soa_batch<T, 72> out(n);
+    for (std::size_t k = 0; k < 36; ++k) std::copy(f.plane(k), f.plane(k) + n, out.plane(k));
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) out(i, 36 + 6 * a + b) = a == b ? T(1 + (i % 7) / T(7)) : a < b ? T(0.1) : T(0);
+    return out;
+  };
+  auto whiten_ref = [](const auto& in, auto& out, std::size_t i, const M6& L) {
+    const auto f = reference::se3_between<T>(pose_at(in, i), pose_at(in, i, 12), pose_at(in, i, 24));
+    put_vector<T, 6>(out, i, V6(L * f.r));
+    put_matrix<T, 6>(out, i, M6(L * f.J_i), 6);
+    put_matrix<T, 6>(out, i, M6(L * f.J_j), 42);
+  };
+  auto L_at = [](const auto& in, std::size_t i) {
+    M6 L;
+    for (int k = 0; k < 36; ++k) L(k / 6, k % 6) = in(i, 36 + k);
+    return L;
+  };
+  register_tangent_op<T, 72, 78>(
+      "se3_between_whitened", whitened,
+      [](const auto& in, auto& out) {
+        se3_between_whitened(components<12>(in, 0), components<12>(in, 12), components<12>(in, 24), components<36>(in, 36),
+                             components<6>(out, 0), components<36>(out, 6), components<36>(out, 42));
+      },
+      [=](const auto& in, auto& out, std::size_t i) { whiten_ref(in, out, i, L_at(in, i)); });
+  register_tangent_op<T, 72, 78>(
+      "se3_between_whitened_one", whitened,
+      [](const auto& in, auto& out) {
+        T L[36];
+        for (std::size_t k = 0; k < 36; ++k) L[k] = in(0, 36 + k);
+        se3_between_whitened(components<12>(in, 0), components<12>(in, 12), components<12>(in, 24), L, components<6>(out, 0),
+                             components<36>(out, 6), components<36>(out, 42));
+      },
+      [=](const auto& in, auto& out, std::size_t i) { whiten_ref(in, out, i, L_at(in, 0)); });
+  // SO(3): the rotations of the same factors and the rotation block of L.
+  auto whitened3 = [](std::size_t n, std::uint64_t s) {
+    const auto f = random_factors<T>(n, s);
+    soa_batch<T, 36> out(n);
+    for (std::size_t j = 0; j < 3; ++j)
+      for (std::size_t k = 0; k < 9; ++k) std::copy(f.plane(12 * j + k), f.plane(12 * j + k) + n, out.plane(9 * j + k));
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) out(i, 27 + 3 * a + b) = a == b ? T(1 + (i % 7) / T(7)) : a < b ? T(0.1) : T(0);
+    return out;
+  };
+  auto whiten3_ref = [](const auto& in, auto& out, std::size_t i, std::size_t l) {
+    M3<T> L;
+    for (int k = 0; k < 9; ++k) L(k / 3, k % 3) = in(l, 27 + k);
+    const auto f = reference::so3_between<T>(mat3_at(in, i), mat3_at(in, i, 9), mat3_at(in, i, 18));
+    put_vec3(out, i, V3<T>(L * f.r));
+    put_matrix<T, 3>(out, i, M3<T>(L * f.J_i), 3);
+    put_matrix<T, 3>(out, i, M3<T>(L * f.J_j), 12);
+  };
+  register_tangent_op<T, 36, 21>(
+      "so3_between_whitened", whitened3,
+      [](const auto& in, auto& out) {
+        so3_between_whitened(components<9>(in, 0), components<9>(in, 9), components<9>(in, 18), components<9>(in, 27),
+                             components<3>(out, 0), components<9>(out, 3), components<9>(out, 12));
+      },
+      [=](const auto& in, auto& out, std::size_t i) { whiten3_ref(in, out, i, i); });
+  register_tangent_op<T, 36, 21>(
+      "so3_between_whitened_one", whitened3,
+      [](const auto& in, auto& out) {
+        T L[9];
+        for (std::size_t k = 0; k < 9; ++k) L[k] = in(0, 27 + k);
+        so3_between_whitened(components<9>(in, 0), components<9>(in, 9), components<9>(in, 18), L, components<3>(out, 0),
+                             components<9>(out, 3), components<9>(out, 12));
+      },
+      [=](const auto& in, auto& out, std::size_t i) { whiten3_ref(in, out, i, 0); });
+}
+
 }  // namespace
 
 RIGIDBATCH_BENCHMARKS(tangent) {
@@ -259,6 +441,8 @@ RIGIDBATCH_BENCHMARKS(tangent) {
   register_plus_minus_between<double>();
   register_remaining_tangent_ops<float>();
   register_remaining_tangent_ops<double>();
+  register_group_jacobians<float>();
+  register_group_jacobians<double>();
 }
 
 }  // namespace rigidbatch::bench
