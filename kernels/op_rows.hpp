@@ -35,6 +35,9 @@ namespace rigidbatch::detail {
 #define RB_ROW_CAT(a, b) RB_ROW_CAT_(a, b)
 
 // Arguments a row may have: up to 12.
+namespace rigidbatch::detail {
+constexpr std::size_t max_row_arguments = 12;
+}  // namespace rigidbatch::detail
 #define RB_ROW_COUNT(...) RB_ROW_COUNT_(__VA_ARGS__, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)
 #define RB_ROW_COUNT_(a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, n, ...) n
 

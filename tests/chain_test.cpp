@@ -1,7 +1,7 @@
-// Product-of-exponentials chains: forward kinematics and both Jacobians against the long-double
-// reference on every ISA, for every chain length 1..16; the Jacobians against central finite
+// Product-of-exponentials chains: forward kinematics, both Jacobians and the joint frames against
+// the long-double reference on every ISA, for every chain length 1..16; the Jacobians against central finite
 // differences of the reference's forward kinematics and against each other through Ad_g; the
-// notes' two-link example; a published six-joint arm; and the chain object's checks.
+// joint frames against forward kinematics (whole and truncated chains); the notes' two-link example; a published six-joint arm; and the chain object's checks.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -9,6 +9,8 @@
 
 #include "rigidbatch/chain.hpp"
 #include "rigidbatch/error.hpp"
+#include "rigidbatch/operations.hpp"
+#include "rigidbatch/se3.hpp"
 #include "rigidbatch/reference/chain.hpp"
 #include "support/coverage.hpp"
 #include "support/screw_inputs.hpp"
@@ -153,10 +155,44 @@ void check_jacobians(const std::string& isa) {
   expect_poison_stays_in_lane<T, 6 * n>(prefix(th, 64), body);
 }
 
+// Frame j is the product of the first j + 1 joint exponentials: j + 1 factors' errors.
+template <class T, std::size_t n>
+void check_frames(const std::string& isa) {
+  const test_chain c = random_chain(n, 1100 + n);
+  const auto th = random_joint_values<T, n>(n == 16 ? 3000 : 200, 1200 + n);
+  const ld scale_p = reach(c.reference);
+  for (std::size_t size : sizes_for<T, n>(isa)) {
+    if (size > th.size()) continue;
+    const auto x = prefix(th, size);
+    soa_batch<T, 12 * n> P(size);
+    chain_joint_frames(c.object, x, P);
+    // Frame j against its own bound chain_bound(j + 1); the largest error over all frames is logged.
+    worst_case w;
+    ld largest = 0;
+    for (std::size_t i = 0; i < size; ++i) {
+      const std::vector<Pose> want = ref::chain_joint_frames(c.reference, theta_at(x, i));
+      for (std::size_t j = 0; j < n; ++j) {
+        const values<12> wj = values_of(want[j]);
+        for (std::size_t k = 0; k < 12; ++k) {
+          const ld e = std::fabs(P(i, 12 * j + k) - wj[k]) / (k < 9 ? ld(1) : scale_p);
+          largest = std::isnan(e) ? inf_ld : std::max(largest, e);
+          const ld r = e / chain_bound<T>(j + 1);
+          if (!(r <= w.error)) w = {std::isnan(r) ? inf_ld : r, i, 12 * j + k, ld(P(i, 12 * j + k)), wj[k]};
+        }
+      }
+    }
+    if (size == 3 * register_width<T>(isa) + 5) log_accuracy<T>("chain_frames_" + std::to_string(n), largest);
+    EXPECT_LE(w.error, 1) << n << " joints, size " << size << ", error / bound: " << w.describe();
+  }
+  auto kernel = [&](const auto& in, auto& out) { chain_joint_frames(c.object, in, out); };
+  expect_poison_stays_in_lane<T, 12 * n>(prefix(th, 64), kernel);
+}
+
 template <class T, std::size_t... n>
 void for_every_length(const std::string& isa, std::index_sequence<n...>, int which) {
   if (which == 0) (check_fk<T, n + 1>(isa), ...);
-  else (check_jacobians<T, n + 1>(isa), ...);
+  else if (which == 1) (check_jacobians<T, n + 1>(isa), ...);
+  else (check_frames<T, n + 1>(isa), ...);
 }
 
 #define RB_CHAIN_LIST(prefix)                                                                                  \
@@ -174,7 +210,63 @@ TEST_P(Chains, JacobiansMatchReference) {
   for_every_length<double>(GetParam(), std::make_index_sequence<16>(), 1);
 }
 
+RIGIDBATCH_COVERS(Chains, JointFramesMatchReference, RB_CHAIN_LIST("chain_frames_"));
+TEST_P(Chains, JointFramesMatchReference) {
+  for_every_length<float>(GetParam(), std::make_index_sequence<16>(), 2);
+  for_every_length<double>(GetParam(), std::make_index_sequence<16>(), 2);
+}
+
 // ---- properties ---------------------------------------------------------------------------------
+
+// The last frame composed with g(0) is forward kinematics, and frame j is the forward kinematics of
+// the chain's first j + 1 joints with home I, both exactly: the frames are forward kinematics'
+// running product, and composing with I multiplies by 1 and adds 0 (the values compare equal; a
+// zero's sign may differ). theta = 0 gives identity frames exactly.
+template <class T, std::size_t n>
+void check_frames_are_forward_kinematics() {
+  const test_chain c = random_chain(n, 1300 + n);
+  const auto th = random_joint_values<T, n>(500, 1400 + n);
+  soa_batch<T, 12 * n> P(th.size());
+  chain_joint_frames(c.object, th, P);
+  pose_batch<T> g(th.size()), last(th.size()), home(th.size()), composed(th.size());
+  chain_forward_kinematics(c.object, th, g);
+  for (std::size_t i = 0; i < th.size(); ++i)
+    for (std::size_t k = 0; k < 12; ++k) last(i, k) = P(i, 12 * (n - 1) + k), home(i, k) = T(c.object.home()[k]);
+  se3_compose(last, home, composed);
+  for (std::size_t i = 0; i < th.size(); ++i)
+    for (std::size_t k = 0; k < 12; ++k) ASSERT_EQ(composed(i, k), g(i, k)) << n << " joints, element " << i << " entry " << k;
+
+  const std::array<double, 12> I{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  for (std::size_t j = 0; j < n; ++j) {
+    const chain head(std::vector<joint>(c.object.joints().begin(), c.object.joints().begin() + j + 1), I);
+    // The truncated chain's entry through run_strided: its joint count is known at run time only.
+    pose_batch<T> gj(th.size());
+    std::vector<const T*> in;
+    std::vector<T*> out;
+    for (std::size_t k = 0; k <= j; ++k) in.push_back(th.plane(k));
+    for (std::size_t k = 0; k < 12; ++k) out.push_back(gj.plane(k));
+    run_strided("chain_fk_" + std::to_string(j + 1), th.size(), in.data(), nullptr, head.kernel_constants(T()).data(),
+                out.data(), nullptr);
+    for (std::size_t i = 0; i < th.size(); ++i)
+      for (std::size_t k = 0; k < 12; ++k)
+        ASSERT_EQ(P(i, 12 * j + k), gj(i, k)) << "frame " << j << " of " << n << " joints, element " << i << " entry " << k;
+  }
+
+  soa_batch<T, n> zero(3);
+  soa_batch<T, 12 * n> Z(3);
+  chain_joint_frames(c.object, zero, Z);
+  const values<12> identity = values_of(Pose{});
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = 0; k < 12; ++k) EXPECT_EQ(Z(2, 12 * j + k), T(identity[k])) << "theta = 0, frame " << j;
+}
+TEST(ChainProperties, JointFramesAreForwardKinematics) {
+  check_frames_are_forward_kinematics<float, 1>();
+  check_frames_are_forward_kinematics<double, 1>();
+  check_frames_are_forward_kinematics<float, 6>();
+  check_frames_are_forward_kinematics<double, 6>();
+  check_frames_are_forward_kinematics<float, 16>();
+  check_frames_are_forward_kinematics<double, 16>();
+}
 
 // Central differences of the long-double reference: column i of J^s is
 // log(g(theta + h e_i) g(theta)^-1) - log(g(theta - h e_i) g(theta)^-1), over 2h; of J^b the same

@@ -10,6 +10,18 @@
 // so that V^s = J^s dtheta and V^b = J^b dtheta are the tool's spatial and body velocities.
 // Jacobians are 6 n planes (jacobian_<n>_batch<T>): column i, a twist (v, w), in planes 6 i .. 6 i + 5.
 //
+// Joint frames (for collision checking and drawing): chain_joint_frames writes, for i = 1..n,
+//   P_i(theta) = e^{xi_1 theta_1} ... e^{xi_i theta_i}                           12 n planes
+// (frames_<n>_batch<T>, P_i in planes 12 (i - 1) .. 12 (i - 1) + 11, the pose layout). The chain
+// holds no link frames of its own (only the joint twists and the tool's home pose), so "joint
+// frame i" is this motion of link i, the body that joint i moves, from its home placement: a point
+// x of link i, given in base coordinates at theta = 0, is at P_i x; a link frame M_i given at home
+// is at P_i M_i (se3_compose). P_n g(0) = g(theta), and P_i is the forward kinematics of the first
+// i joints with home pose I. The products are chain_forward_kinematics' own running product, so
+// P_n composed with g(0) (se3_compose) equals chain_forward_kinematics bit for bit. Errors (as
+// for forward kinematics below), float / double: up to 1.0e-6 / 2.2e-15 over the frames of chains
+// of up to 16 joints; the tests bound frame i by i times 1e-6 / 2e-15.
+//
 // Each joint's exponential uses the unit-axis forms (no general se3_exp, no division): revolute
 // R = I + sin(t) hat(w) + (1 - cos(t)) hat(w)^2, p = (I - R)(w x v); prismatic (I, t v); screw the
 // revolute form plus t (w.v) w. The running product stays in registers along the chain.
@@ -78,7 +90,8 @@ class chain {
 #define RIGIDBATCH_CHAIN_FUNCTIONS(n, T)                                                                  \
   void chain_forward_kinematics(const chain& c, soa_view<const T, n> theta, pose_view<T> g);             \
   void chain_spatial_jacobian(const chain& c, soa_view<const T, n> theta, soa_view<T, 6 * (n)> J);       \
-  void chain_body_jacobian(const chain& c, soa_view<const T, n> theta, soa_view<T, 6 * (n)> J);
+  void chain_body_jacobian(const chain& c, soa_view<const T, n> theta, soa_view<T, 6 * (n)> J);        \
+  void chain_joint_frames(const chain& c, soa_view<const T, n> theta, soa_view<T, 12 * (n)> P);
 #define RIGIDBATCH_CHAIN_FUNCTIONS_BOTH(n) RIGIDBATCH_CHAIN_FUNCTIONS(n, float) RIGIDBATCH_CHAIN_FUNCTIONS(n, double)
 RIGIDBATCH_CHAIN_FUNCTIONS_BOTH(1)
 RIGIDBATCH_CHAIN_FUNCTIONS_BOTH(2)

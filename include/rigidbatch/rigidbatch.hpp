@@ -8,6 +8,7 @@
 #include "rigidbatch/error.hpp"
 #include "rigidbatch/euler.hpp"
 #include "rigidbatch/euler_sequences.hpp"
+#include "rigidbatch/grasp.hpp"
 #include "rigidbatch/layout.hpp"
 #include "rigidbatch/operations.hpp"
 #include "rigidbatch/pose_layout.hpp"

@@ -126,6 +126,9 @@ chain::chain(std::vector<joint> joints, const std::array<double, 12>& home) : jo
   }                                                                                                            \
   void chain_body_jacobian(const chain& c, soa_view<const T, n> theta, soa_view<T, 6 * (n)> J) {              \
     run_chain<T, n>("chain_body_jacobian", &kernel_table<T>::chain_body_jacobian_##n, c, theta, out("J", J));  \
+  }                                                                                                            \
+  void chain_joint_frames(const chain& c, soa_view<const T, n> theta, soa_view<T, 12 * (n)> P) {              \
+    run_chain<T, n>("chain_joint_frames", &kernel_table<T>::chain_frames_##n, c, theta, out("P", P));         \
   }
 #define RB_CHAIN_DEFINE_BOTH(n) RB_CHAIN_DEFINE(n, float) RB_CHAIN_DEFINE(n, double)
 RB_CHAIN_DEFINE_BOTH(1)

@@ -50,8 +50,8 @@ void run(std::string_view entry, std::size_t n, const T* const* in, const std::s
   const std::string function = "run_strided(" + std::string(op.entry) + ")";
   if (op.inputs && !in) throw error("rigidbatch::" + function + ": 'in' is null");
   if (op.outputs && !out) throw error("rigidbatch::" + function + ": 'out' is null");
-  detail::input_arg<T> inputs[detail::max_planes];
-  detail::output_arg<T> outputs[detail::max_planes];
+  detail::input_arg<T> inputs[detail::max_row_arguments];
+  detail::output_arg<T> outputs[detail::max_row_arguments];
   std::size_t n_in = 0, n_out = 0, in_plane = 0, out_plane = 0;
   for (const argument_info& a : op.arguments) {
     const bool is_input = a.role == argument_role::in || a.role == argument_role::in_array;

@@ -34,6 +34,17 @@ RB_KERNEL void chain_fk(const B* theta, const B* u, B* g) {
   se3_compose(P, u + chain_joint_constants * N, g);
 }
 
+// Frame j (planes 12 j .. 12 j + 11) = e^{xi_1 theta_1} ... e^{xi_(j+1) theta_(j+1)}: the running
+// product of chain_fk after each joint, so the last frame composed with g(0) is g(theta) exactly.
+template <std::size_t N, class B>
+RB_KERNEL void chain_frames(const B* theta, const B* u, B* P) {
+  chain_prefix_step(u, theta[0], P, true);
+  for (std::size_t j = 1; j < N; ++j) {
+    RB_UNROLL for (int i = 0; i < 12; ++i) P[12 * j + i] = P[12 * (j - 1) + i];
+    chain_prefix_step(u + chain_joint_constants * j, theta[j], P + 12 * j, false);
+  }
+}
+
 // Column j (planes 6 j .. 6 j + 5): xi'_j = Ad_{P_{j-1}} xi_j = (R v_j + p x (R w_j), R w_j) with
 // P_{j-1} the product of the joints before j (column 0 is xi_1 itself).
 template <std::size_t N, class B>

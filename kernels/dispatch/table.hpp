@@ -29,7 +29,11 @@ template <class T>
 using kernel_fn = void (*)(const batch_args<T>& args, std::size_t n);
 
 // Planes an operation may have on one side; checked against every row where it is compiled.
-constexpr std::size_t max_planes = 128;
+// The widest rows: the joint frames of 16 joints (192 output planes) and the grasp of 8 contacts
+// (8 x (12 + 6) = 144 inputs). Only per-call arrays of plane pointers and strides are sized by it
+// (kernels/api/checked_call.cpp: 8 KiB of stack, kernels/driver/parallel.cpp: 4 KiB per chunk);
+// the driver's own arrays are sized by each operation's shape.
+constexpr std::size_t max_planes = 256;
 
 // One operation on one ISA: the driver's loop for it and the planes it reads, writes and shares.
 template <class T>

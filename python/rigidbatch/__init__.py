@@ -12,7 +12,7 @@ from . import _rigidbatch
 from ._rigidbatch import (Chain, active_isa, available_isas, compiled_isas, force_isa, num_threads,
                           prismatic_joint, reset_isa, revolute_joint, screw_joint, set_num_threads)
 from ._functions import operation_functions as _operation_functions, run
-from ._composite import (chain_body_jacobian, chain_forward_kinematics, chain_spatial_jacobian,
+from ._composite import (chain_body_jacobian, chain_forward_kinematics, chain_joint_frames, chain_spatial_jacobian,
                          stream_body_velocity, stream_spatial_velocity)
 from ._euler import euler_sequences
 from .rotation import Rotation
@@ -31,4 +31,5 @@ __all__ = sorted(["Chain", "Rotation", "active_isa", "available_isas", "compiled
                   "num_threads", "operations", "prismatic_joint", "reset_isa", "revolute_joint", "run",
                   "screw_joint", "set_num_threads", "stream_body_velocity", "stream_spatial_velocity",
                   "chain_forward_kinematics", "chain_spatial_jacobian", "chain_body_jacobian",
+                  "chain_joint_frames",
                   "euler_sequences"] + list(_generated))

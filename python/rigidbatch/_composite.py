@@ -66,3 +66,10 @@ def chain_spatial_jacobian(c, theta, *, out=None):
 def chain_body_jacobian(c, theta, *, out=None):
     """Body Jacobians (N, 6, n): column i is Ad_{g(theta)}^-1 (spatial column i)."""
     return _chain_call("chain_body_jacobian", "chain_body_jacobian", c, theta, out)
+
+
+def chain_joint_frames(c, theta, *, out=None):
+    """The joint frames (N, n, 4, 4): frame i is exp(xi_1 theta_1) ... exp(xi_i theta_i), the motion
+    of link i (the body joint i moves) from its home placement; frame n times g(0) is
+    chain_forward_kinematics."""
+    return _chain_call("chain_joint_frames", "chain_frames", c, theta, out)

@@ -100,6 +100,9 @@ def _finish_pose_rows(items, out_args):
         if kind == "pose" and arr.shape[1:] == (4, 4):
             arr[:, 3, :3] = 0
             arr[:, 3, 3] = 1
+        if kind.startswith("frames_") and arr.shape[2:] == (4, 4):
+            arr[:, :, 3, :3] = 0
+            arr[:, :, 3, 3] = 1
 
 
 def _outputs(op):

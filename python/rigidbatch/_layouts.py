@@ -57,6 +57,15 @@ def layouts(kind, scalar_first=False, planes=None):
         return [((4,), None if scalar_first else XYZW_PLANES)]
     if kind == "tq":
         return [((7,), None if scalar_first else TQ_XYZW_PLANES)]
+    m = re.fullmatch(r"(frames|contact_poses)_(\d+)", kind)
+    if m:
+        # n poses, pose i in planes 12 i .. 12 i + 11: entry (r, c) of pose i of an (n, 4, 4) or
+        # (n, 3, 4) array.
+        n = int(m.group(2))
+        return [((n, rows, 4), tuple(4 * rows * i + c for i in range(n) for c in POSE_PLANES)) for rows in (4, 3)]
+    m = re.fullmatch(r"contact_wrenches_(\d+)", kind)
+    if m:
+        return [((int(m.group(1)), 6), None)]
     m = re.fullmatch(r"(joints|jacobian|chain)_(\d+)", kind)
     if m:
         n = int(m.group(2))
@@ -72,6 +81,12 @@ def layouts(kind, scalar_first=False, planes=None):
 
 
 def describe(kind):
+    if re.fullmatch(r"frames_\d+", kind):
+        return "joint frames, one pose per joint"
+    if re.fullmatch(r"contact_poses_\d+", kind):
+        return "contact frames in the object frame, one pose per contact"
+    if re.fullmatch(r"contact_wrenches_\d+", kind):
+        return "contact wrenches (f, tau), one per contact"
     m = re.fullmatch(r"(joints|jacobian)_(\d+)", kind)
     if m:
         return "joint values" if m.group(1) == "joints" else "Jacobians, column j a twist (v, w)"

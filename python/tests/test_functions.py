@@ -198,6 +198,26 @@ def test_adjoints(rng, dtype):
     close(rb.se3_coadjoint_apply(g, xi), ref.mv(np.swapaxes(A, 1, 2), f64(xi)), dtype, scale=16)
 
 
+@covers("grasp_wrench")
+@pytest.mark.parametrize("k", [1, 3, 8])
+def test_grasp_wrench(rng, dtype, k):
+    # F_o = sum_i Ad_{g_i^-1}^T F_i, with numpy's inverse of each 4x4 contact pose.
+    n = 60
+    g = ref.random_poses(rng, n * k, dtype, scale=1.0).reshape(n, k, 4, 4)
+    g[0] = np.eye(4)  # every contact at the identity: the sum of the wrenches
+    F = rng.uniform(-10, 10, size=(n, k, 6)).astype(dtype)
+    coadjoints = np.swapaxes(ref.adjoint(np.linalg.inv(f64(g))), -1, -2)
+    expected = ref.mv(coadjoints, f64(F)).sum(axis=1)
+    close(rb.grasp_wrench(g, F), expected, dtype, scale=32 * k)
+    close(rb.grasp_wrench(g[0], F), f64(F).sum(axis=1), dtype, scale=4 * k)
+    # (N, k, 3, 4) contact poses and fixed ones: the same bits as per-element poses.
+    np.testing.assert_array_equal(rb.grasp_wrench(np.ascontiguousarray(g[:, :, :3, :]), F), rb.grasp_wrench(g, F))
+    fixed = rb.grasp_wrench(g[5], F)
+    np.testing.assert_array_equal(fixed, rb.grasp_wrench(np.broadcast_to(g[5], g.shape).copy(), F))
+    with pytest.raises(ValueError, match="'g_oc'"):
+        rb.grasp_wrench(g[:, :, :2, :], F)
+
+
 @covers("pose_from_translation_quat", "pose_to_translation_quat")
 def test_pose_translation_quat(rng, dtype):
     t = (rng.normal(size=(100, 3)) * 10).astype(dtype)
@@ -327,6 +347,11 @@ def test_chains(rng, dtype):
     close(Js[:, :, 1], ref.mv(ref.adjoint(prefix), np.repeat(xis[1:2], 50, axis=0)), dtype, scale=8)
     Jb = rb.chain_body_jacobian(c, theta.astype(dtype))
     close(Jb, np.linalg.inv(ref.adjoint(f64(expected))) @ f64(Js), dtype, scale=16)
+    P = rb.chain_joint_frames(c, theta.astype(dtype))
+    assert P.shape == (50, 3, 4, 4)
+    close(P[:, 0], prefix, dtype, scale=8)
+    close(P[:, 2] @ g0, expected, dtype, scale=8)
+    np.testing.assert_array_equal(P[:, :, 3], np.tile([0, 0, 0, 1], (50, 3, 1)))
     with pytest.raises(ValueError, match="joint"):
         rb.Chain([("revolute", [0, 0, 0, 0, 0, 2])], home)
 

@@ -29,6 +29,14 @@ Pose<T> chain_forward_kinematics(const Chain<T>& c, const std::vector<T>& theta)
   return se3_compose(chain_prefix(c, theta, c.twists.size()), c.home);
 }
 
+// Joint frames: the prefix products of the first 1, 2, ..., n joints.
+template <class T>
+std::vector<Pose<T>> chain_joint_frames(const Chain<T>& c, const std::vector<T>& theta) {
+  std::vector<Pose<T>> P;
+  for (std::size_t i = 1; i <= c.twists.size(); ++i) P.push_back(chain_prefix(c, theta, i));
+  return P;
+}
+
 // Column i: xi'_i = Ad_{e^{xi_1 theta_1} ... e^{xi_(i-1) theta_(i-1)}} xi_i (6 x n).
 template <class T>
 Eigen::Matrix<T, 6, Eigen::Dynamic> chain_spatial_jacobian(const Chain<T>& c, const std::vector<T>& theta) {
