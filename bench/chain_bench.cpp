@@ -1,8 +1,8 @@
 // Product-of-exponentials chain rows. The six-joint rows (chain_fk, chain_spatial_jacobian,
-// chain_body_jacobian) time the UR5 of Lynch & Park's "Modern Robotics" (Example 4.5) over random
+// chain_body_jacobian, chain_frames) time the UR5 of Lynch & Park's "Modern Robotics" (Example 4.5) over random
 // joint vectors beside the scalar reference and the Eigen loop a user would write: Isometry3f
 // products of Translation3f(q) AngleAxisf(theta, w) Translation3f(-q) per joint, the spatial
-// Jacobian's columns from the running product. Every other length 1..16 gets rigidbatch rows at
+// Jacobian's columns and the joint frames from the running product. Every other length 1..16 gets rigidbatch rows at
 // 1 Ki on each ISA (checked against the reference like every row), so each entry is timed.
 #include <Eigen/Geometry>
 #include <cmath>
@@ -86,6 +86,11 @@ template <class T, std::size_t K>
 void put_pose(soa_batch<T, K>& b, std::size_t i, const reference::Pose<T>& g) {
   for (int k = 0; k < 9; ++k) b(i, k) = g.R(k / 3, k % 3);
   for (int k = 0; k < 3; ++k) b(i, 9 + k) = g.p(k);
+}
+template <class T, std::size_t K>
+void put_frame(soa_batch<T, K>& b, std::size_t i, std::size_t j, const reference::Pose<T>& g) {
+  for (int k = 0; k < 9; ++k) b(i, 12 * j + k) = g.R(k / 3, k % 3);
+  for (int k = 0; k < 3; ++k) b(i, 12 * j + 9 + k) = g.p(k);
 }
 template <class T, std::size_t K>
 void put_jacobian(soa_batch<T, K>& b, std::size_t i, const Eigen::Matrix<T, 6, Eigen::Dynamic>& J) {
@@ -217,6 +222,38 @@ void register_six_joint_rows() {
         store_j);
   };
   register_op(jb);
+
+  // Joint frames: every prefix product of the running product, six poses per configuration.
+  using Frames = std::array<Iso<T>, 6>;
+  soa_op<T, 6, 72> fr;
+  fr.name = "chain_frames";
+  fr.entry = "chain_frames_6";
+  fr.make_input = make;
+  fr.sizes = {16384};
+  fr.floors = false;
+  fr.rigidbatch = [](const auto& in, auto& out) { chain_joint_frames(ur5(), in, out); };
+  fr.reference = [](const auto& in, auto& out) {
+    static const auto r = reference_of<T>(ur5());
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const auto P = reference::chain_joint_frames(r, angles_at(in, i));
+      for (std::size_t j = 0; j < 6; ++j) put_frame(out, i, j, P[j]);
+    }
+  };
+  fr.eigen = [=](const auto& in) {
+    const auto joints = eigen_joints<T>(ur5());
+    return aos_loop<T, 72, In, Frames>(
+        aos(in),
+        [joints](const In& th) {
+          Frames P;
+          Iso<T> g = Iso<T>::Identity();
+          for (int j = 0; j < 6; ++j) P[j] = g = g * eigen_joint_motion(joints[j], th(j));
+          return P;
+        },
+        [](auto& out, std::size_t i, const Frames& P) {
+          for (std::size_t j = 0; j < 6; ++j) put_frame(out, i, j, reference::Pose<T>{P[j].linear(), P[j].translation()});
+        });
+  };
+  register_op(fr);
 }
 
 // Rows for the other lengths: rigidbatch on each ISA at 1 Ki, checked against the reference.
@@ -229,6 +266,7 @@ struct length_data {
   soa_batch<T, 12> g_want = soa_batch<T, 12>(length_rows_size), g = soa_batch<T, 12>(length_rows_size);
   soa_batch<T, 6 * n> js_want = soa_batch<T, 6 * n>(length_rows_size), jb_want = soa_batch<T, 6 * n>(length_rows_size),
                       J = soa_batch<T, 6 * n>(length_rows_size);
+  soa_batch<T, 12 * n> P_want = soa_batch<T, 12 * n>(length_rows_size), P = soa_batch<T, 12 * n>(length_rows_size);
   length_data() {
     const auto r = reference_of<T>(c);
     for (std::size_t i = 0; i < length_rows_size; ++i) {
@@ -236,6 +274,8 @@ struct length_data {
       put_pose(g_want, i, reference::chain_forward_kinematics(r, t));
       put_jacobian(js_want, i, reference::chain_spatial_jacobian(r, t));
       put_jacobian(jb_want, i, reference::chain_body_jacobian(r, t));
+      const auto frames = reference::chain_joint_frames(r, t);
+      for (std::size_t j = 0; j < n; ++j) put_frame(P_want, i, j, frames[j]);
     }
   }
   // One instance, made at the first row that runs (not at registration).
@@ -243,13 +283,15 @@ struct length_data {
     static length_data d;
     return d;
   }
-  // which: 0 forward kinematics, 1 spatial Jacobian, 2 body Jacobian.
+  // which: 0 forward kinematics, 1 spatial Jacobian, 2 body Jacobian, 3 joint frames.
   void run(int which) {
     if (which == 0) chain_forward_kinematics(c, th, g);
     else if (which == 1) chain_spatial_jacobian(c, th, J);
-    else chain_body_jacobian(c, th, J);
+    else if (which == 2) chain_body_jacobian(c, th, J);
+    else chain_joint_frames(c, th, P);
   }
   double difference(int which) const {
+    if (which == 3) return max_relative_difference(P, P_want);
     return which == 0 ? max_relative_difference(g, g_want) : max_relative_difference(J, which == 1 ? js_want : jb_want);
   }
 };
@@ -258,8 +300,11 @@ template <class T, std::size_t n>
 void register_length_rows() {
   if (n == 6) return;
   const double tolerance = sizeof(T) == 4 ? 1e-4 : 1e-10;
-  for (int which = 0; which < 3; ++which) {
-    const std::string op = which == 0 ? "chain_fk" : which == 1 ? "chain_spatial_jacobian" : "chain_body_jacobian";
+  for (int which = 0; which < 4; ++which) {
+    const std::string op = which == 0   ? "chain_fk"
+                           : which == 1 ? "chain_spatial_jacobian"
+                           : which == 2 ? "chain_body_jacobian"
+                                        : "chain_frames";
     covers(op + "_" + std::to_string(n), type_name<T>());
     for (const std::string& isa : compiled_isas()) {
       const std::string row = op + "_" + std::to_string(n) + "j/rigidbatch/" + isa + "/" + type_name<T>() + "/" +
