@@ -103,10 +103,12 @@ void register_grasp_rows() {
     grasp_wrench(components<12 * k>(in.view(), 0), components<6 * k>(in.view(), 12 * k), out);
   };
   op.reference = [](const auto& in, auto& out) {
+    // The contact lists are allocated once, outside the loop: the row times the reference's
+    // arithmetic, not a heap allocation per grasp.
+    std::vector<reference::Pose<T>> g(k);
+    std::vector<V6<T>> F(k);
     for (std::size_t i = 0; i < in.size(); ++i) {
-      std::vector<reference::Pose<T>> g;
-      std::vector<V6<T>> F;
-      for (std::size_t c = 0; c < k; ++c) g.push_back(pose_at(in, i, 12 * c)), F.push_back(vec6_at(in, i, 12 * k + 6 * c));
+      for (std::size_t c = 0; c < k; ++c) g[c] = pose_at(in, i, 12 * c), F[c] = vec6_at(in, i, 12 * k + 6 * c);
       put_wrench(out, i, reference::grasp_wrench(g, F));
     }
   };
@@ -160,9 +162,9 @@ void register_fixed_grasp_rows() {
   };
   op.reference = [](const auto& in, auto& out) {
     const auto& f = fixed_poses<T, k>::get();
+    std::vector<V6<T>> F(k);
     for (std::size_t i = 0; i < in.size(); ++i) {
-      std::vector<V6<T>> F;
-      for (std::size_t c = 0; c < k; ++c) F.push_back(vec6_at(in, i, 6 * c));
+      for (std::size_t c = 0; c < k; ++c) F[c] = vec6_at(in, i, 6 * c);
       put_wrench(out, i, reference::grasp_wrench(f.ref, F));
     }
   };
