@@ -51,7 +51,7 @@ void register_cloud(std::size_t stride, const char* name) {
   soa_op<T, 3, 3> op;
   op.name = name;
   op.entry = "se3_transform_points_one";
-  op.bytes_per_element = 6 * sizeof(T);  // x y z in, x y z out (padding is not touched)
+  op.bytes_per_element = 2 * stride * sizeof(T);  // whole points in and out (padding is copied)
   op.make_input = [](std::size_t n, std::uint64_t s) { return random_points<T>(n, s); };
   op.reference = [](const auto& in, auto& out) {
     for (std::size_t i = 0; i < in.size(); ++i)

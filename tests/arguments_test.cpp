@@ -4,7 +4,10 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "rigidbatch/cloud.hpp"
 #include "rigidbatch/error.hpp"
 #include "rigidbatch/so3.hpp"
 
@@ -88,6 +91,22 @@ TEST(Arguments, OutputPartlyOverlappingAnInputIsAnError) {
   vec3_view<float> shifted = phi.view().subview(1, 16);
   const_vec3_view<float> input = phi.view().subview(0, 16);
   expect_error([&] { so3_apply(R, input, shifted); }, {"so3_apply", "partly overlaps input", "'p'"});
+}
+
+// Clouds are written whole points at a time (padding copied), so an output that starts inside the
+// input without being it is refused before anything is written: shifted by one scalar, its x y z
+// planes are the input's y z and padding planes (which the plane checks take for in-place use);
+// shifted by a whole point, its planes partly overlap the input's.
+TEST(Arguments, CloudOverlappingItsInputIsAnError) {
+  const float g[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  const float R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  std::vector<float> buf(4 * 9, 7.0f);
+  for (const auto& [shift, says] : {std::pair<std::size_t, const char*>{1, "'q' overlaps 'p' without being it"},
+                                    std::pair<std::size_t, const char*>{4, "partly overlaps input 'p'"}}) {
+    expect_error([&] { se3_transform_points(g, buf.data(), buf.data() + shift, 8, 4); }, {"se3_transform_points", says});
+    expect_error([&] { so3_apply(R, buf.data() + shift, buf.data(), 8, 4); }, {"so3_apply", says});
+  }
+  for (float v : buf) ASSERT_EQ(v, 7.0f) << "written before the error";
 }
 
 }  // namespace

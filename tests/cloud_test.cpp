@@ -1,5 +1,6 @@
 // Point clouds as arrays of structs (packed xyz, 16-byte points, 3xN Eigen) transformed by one
-// pose or rotation: bit-identical to the SoA kernels, in place, padding untouched, on every ISA.
+// pose or rotation: bit-identical to the SoA kernels, in place, the scalars after x y z of each
+// point copied from input to output, on every ISA.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "rigidbatch/error.hpp"
 #include "rigidbatch/layout.hpp"
 #include "rigidbatch/se3.hpp"
+#include "support/cloud_tails.hpp"
 #include "support/op_check.hpp"
 #include "support/so3_inputs.hpp"
 
@@ -34,13 +36,15 @@ template <class T>
 void check_strided(const std::string& isa) {
   T g[12];
   pose12(g, 70);
-  for (std::size_t stride : {std::size_t(3), std::size_t(4)}) {
+  // 4: in the cloud's own layout (staged on SSE); 5: staged, its tails copied after.
+  for (std::size_t stride : {std::size_t(3), std::size_t(4), std::size_t(5)}) {
     for (std::size_t n : driver_sizes<T>(isa)) {
       const auto p = random_points<T>(n, 1e3, 71 + n);
       vec3_batch<T> want(n);
       se3_transform_points(g, p, want);
       std::vector<T> in(n * stride + 1, T(-3)), out(n * stride + 1, T(-3));
       vec3_to_interleaved(p, in.data(), stride);
+      fill_tails(in.data(), n, stride);
       se3_transform_points(g, in.data(), out.data(), n, stride);
       se3_transform_points(g, in.data(), in.data(), n, stride);  // in place
       for (std::size_t i = 0; i < n; ++i)
@@ -48,8 +52,8 @@ void check_strided(const std::string& isa) {
           ASSERT_EQ(out[i * stride + k], want(i, k)) << "stride " << stride << " n " << n << " i " << i;
           ASSERT_EQ(in[i * stride + k], want(i, k)) << "in place, stride " << stride << " n " << n;
         }
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t k = 3; k < stride; ++k) ASSERT_EQ(out[i * stride + k], T(-3)) << "padding written";
+      expect_tails_copied(out.data(), n, stride, "out of place");
+      expect_tails_copied(in.data(), n, stride, "in place");
       ASSERT_EQ(out[n * stride], T(-3)) << "wrote past the cloud";
     }
   }
@@ -126,13 +130,16 @@ void check_misaligned_large_cloud(std::size_t stride) {
     T* pi = in.data() + offset;
     T* po = out.data() + offset;
     vec3_to_interleaved(p, pi, stride);
-    se3_transform_points(g, pi, po, n, stride);
+    fill_tails(pi, n, stride);
+    se3_transform_points(g, pi, po, n, stride);  // streamed: whole points, padding included
     se3_transform_points(g, pi, pi, n, stride);  // in place
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t k = 0; k < 3; ++k) {
         ASSERT_EQ(po[i * stride + k], want(i, k)) << "offset " << offset << " stride " << stride << " point " << i;
         ASSERT_EQ(pi[i * stride + k], want(i, k)) << "in place, offset " << offset << " point " << i;
       }
+    expect_tails_copied(po, n, stride, "large, out of place");
+    expect_tails_copied(pi, n, stride, "large, in place");
   }
 }
 TEST_P(Cloud, LargeMisalignedCloudsMatchSoa) {
@@ -166,6 +173,9 @@ void check_nonfinite_isolation(const std::string& isa) {
         }
         for (std::size_t k = 0; k < 3; ++k)
           ASSERT_EQ(out[i * stride + k], want(i, k)) << "stride " << stride << " bad " << bad << " point " << i;
+        if (stride == 4) {
+          ASSERT_TRUE(std::isnan(out[i * stride + 3])) << "NaN padding copied, point " << i;
+        }
       }
     }
   }

@@ -103,18 +103,19 @@ void check_cloud_strides() {
   EXPECT_TRUE(in.untouched());
   EXPECT_TRUE(out.untouched());
 
-  // A stride that fits: n structs ending exactly at the page's end are read and written, and
-  // nothing after them (the guard page) is.
+  // A stride that fits: n whole structs (their scalars after x y z are copied) ending exactly at
+  // the page's end are read and written, and nothing after them (the guard page) is.
   const std::size_t n = 5, stride = 7;
-  T* p = in.last<T>((n - 1) * stride + 3);
-  T* q = out.last<T>((n - 1) * stride + 3);
+  T* p = in.last<T>(n * stride);
+  T* q = out.last<T>(n * stride);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t c = 0; c < 3; ++c) p[i * stride + c] = T(i + c);
+    for (std::size_t c = 0; c < stride; ++c) p[i * stride + c] = T(i + c);
   se3_transform_points(g, p, q, n, stride);
   for (std::size_t i = 0; i < n; ++i) {
     EXPECT_EQ(q[i * stride + 0], -T(i + 1) + 5) << i;
     EXPECT_EQ(q[i * stride + 1], T(i) + 6) << i;
     EXPECT_EQ(q[i * stride + 2], T(i + 2) + 7) << i;
+    for (std::size_t c = 3; c < stride; ++c) EXPECT_EQ(q[i * stride + c], T(i + c)) << i << " " << c;
   }
 }
 TEST(HostileArguments, CloudStridesThatLeaveTheAddressSpaceAreErrors) {

@@ -13,6 +13,7 @@
 #include "rigidbatch/error.hpp"
 #include "rigidbatch/layout.hpp"
 #include "rigidbatch/so3.hpp"
+#include "support/cloud_tails.hpp"
 #include "support/coverage.hpp"
 #include "support/op_check.hpp"
 #include "support/so3_inputs.hpp"
@@ -91,13 +92,14 @@ void check_apply_aos(const std::string& isa) {
   T R[9];
   const auto Rb = random_rotations<T>(1, 60);
   for (int k = 0; k < 9; ++k) R[k] = Rb(0, k);
-  for (std::size_t stride : {std::size_t(3), std::size_t(4)}) {
+  for (std::size_t stride : {std::size_t(3), std::size_t(4), std::size_t(6)}) {
     for (std::size_t n : driver_sizes<T>(isa)) {
       const auto p = random_points<T>(n, 100, 61 + n);
       vec3_batch<T> q_soa(n);
       so3_apply(R, p, q_soa);
       std::vector<T> aos(n * stride + 1, T(-5)), out(n * stride + 1, T(-5));
       vec3_to_interleaved(p, aos.data(), stride);
+      fill_tails(aos.data(), n, stride);
       so3_apply(R, aos.data(), out.data(), n, stride);
       so3_apply(R, aos.data(), aos.data(), n, stride);  // in place
       for (std::size_t i = 0; i < n; ++i)
@@ -105,8 +107,8 @@ void check_apply_aos(const std::string& isa) {
           ASSERT_EQ(out[i * stride + k], q_soa(i, k)) << "stride " << stride << " n " << n;
           ASSERT_EQ(aos[i * stride + k], q_soa(i, k)) << "in place, stride " << stride << " n " << n;
         }
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t k = 3; k < stride; ++k) ASSERT_EQ(out[i * stride + k], T(-5)) << "padding written";
+      expect_tails_copied(out.data(), n, stride, "so3_apply, out of place");
+      expect_tails_copied(aos.data(), n, stride, "so3_apply, in place");
       ASSERT_EQ(out[n * stride], T(-5)) << "wrote past the cloud";
     }
   }

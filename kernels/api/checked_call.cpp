@@ -155,7 +155,7 @@ void check_shape(const char* function, const op_entry<T>& e, arg_list<input_arg<
 template <class T>
 void checked_call(const char* function, op_entry<T> kernel_table<T>::*entry,
                   arg_list<input_arg<T>> inputs,
-                  arg_list<output_arg<T>> outputs, const T* uniform) {
+                  arg_list<output_arg<T>> outputs, const T* uniform, bool whole_structs) {
   const op_entry<T>& e = active_table<T>().*entry;
   check_shape(function, e, inputs, outputs, uniform);
   check_arguments<T>(function, inputs, outputs);
@@ -187,7 +187,7 @@ void checked_call(const char* function, op_entry<T> kernel_table<T>::*entry,
   for (std::size_t k = 0; k < n_out && stream && !strided_out; ++k)
     stream = reinterpret_cast<std::uintptr_t>(out_planes[k]) % 64 == 0;
   const batch_args<T> args{in_planes, strided_in ? in_strides : nullptr, uniform, out_planes,
-                           strided_out ? out_strides : nullptr, stream};
+                           strided_out ? out_strides : nullptr, stream, whole_structs};
   run_parallel(fn, args, n_in, n_out, n);
 }
 
@@ -196,7 +196,7 @@ void checked_call(const char* function, op_entry<T> kernel_table<T>::*entry,
                                    arg_list<output_arg<T>>);                     \
   template void checked_call<T>(const char*, op_entry<T> kernel_table<T>::*,                 \
                                 arg_list<input_arg<T>>,                          \
-                                arg_list<output_arg<T>>, const T*);
+                                arg_list<output_arg<T>>, const T*, bool);
 RB_INSTANTIATE(float)
 RB_INSTANTIATE(double)
 #undef RB_INSTANTIATE

@@ -91,16 +91,18 @@ void check_arguments(const char* function, std::initializer_list<input_arg<T>> i
 // Checks, then runs `entry` of the active table over the batch, on threads if it is large. The
 // arguments' planes must add up to the entry's shape (its ops.def row), and uniform must be
 // given exactly when the entry has uniforms: a mismatch is a bug in the caller, reported as a
-// rigidbatch::error before anything runs.
+// rigidbatch::error before anything runs. whole_structs: see batch_args (point clouds only).
 template <class T>
 void checked_call(const char* function, op_entry<T> kernel_table<T>::*entry,
                   arg_list<input_arg<T>> inputs,
-                  arg_list<output_arg<T>> outputs, const T* uniform = nullptr);
+                  arg_list<output_arg<T>> outputs, const T* uniform = nullptr, bool whole_structs = false);
 template <class T>
 void checked_call(const char* function, op_entry<T> kernel_table<T>::*entry,
                   std::initializer_list<input_arg<T>> inputs,
-                  std::initializer_list<output_arg<T>> outputs, const T* uniform = nullptr) {
-  checked_call<T>(function, entry, {inputs.begin(), inputs.size()}, {outputs.begin(), outputs.size()}, uniform);
+                  std::initializer_list<output_arg<T>> outputs, const T* uniform = nullptr,
+                  bool whole_structs = false) {
+  checked_call<T>(function, entry, {inputs.begin(), inputs.size()}, {outputs.begin(), outputs.size()}, uniform,
+                  whole_structs);
 }
 
 // A row's uniform argument: an array of N scalars, or one scalar by value.

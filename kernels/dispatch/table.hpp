@@ -16,6 +16,10 @@ namespace rigidbatch::detail {
 // element (null when the operation has none).
 // stream: write outputs with non-temporal stores (only set for large calls; contiguous output
 // planes are then 64-byte aligned, array-of-structs outputs are aligned where the driver finds).
+// whole_structs: the planes are x y z of structs of in_stride[0] scalars on both sides, and the
+// output structs' other scalars are copied from the input's (point clouds, as PCL does it), so
+// that whole structs are stored and can stream; never set for plain strided views, whose
+// neighbouring scalars are not the operation's to write.
 template <class T>
 struct batch_args {
   const T* const* in;
@@ -24,6 +28,7 @@ struct batch_args {
   T* const* out;
   const std::size_t* out_stride;
   bool stream = false;
+  bool whole_structs = false;
 };
 
 template <class T>

@@ -14,8 +14,9 @@
 //
 // The loads reach two scalars either side of each period: callers keep one struct before the
 // first period and one after the last inside the array. A period is loaded whole before any of
-// it is stored, so q may be p (in place). Padding (c = 3) is never written: S = 4 needs masked
-// stores (simd/masked_store.hpp).
+// it is stored, so q may be p (in place). The padding of 16-byte points (c = 3) is either copied
+// from the input (Whole: whole registers are stored, and can stream) or never written (masked
+// stores, simd/masked_store.hpp, which SSE lacks).
 #include <algorithm>
 #include <cstddef>
 #include <numeric>
@@ -35,6 +36,9 @@ class affine_structs {
   static constexpr std::size_t period = std::lcm(W, S);  // scalars
   static constexpr std::size_t V = period / W;            // registers per period
   static constexpr std::size_t structs = period / S;      // structs per period
+  // 16-byte points only where there are masked stores (AVX, AVX-512): on SSE, whose selects take
+  // three instructions each, the staged path was faster even with the padding copied (f64 SSE2,
+  // 16 Ki points: 34 us staged against 81 us here).
   static constexpr bool supported = S == 3 || (S == 4 && has_masked_store<Arch>);
 
   // A: 9 scalars, row-major; b: 3 scalars, or null for b = -0. Broadcasts blended by lane masks
@@ -61,7 +65,8 @@ class affine_structs {
   // Stream: q is register-aligned and the output large (simd/stream_store.hpp).
   // Large: the array is far larger than the caches; its lines are prefetched well ahead, as the
   // SoA driver does (driver/run_batch.hpp).
-  template <bool Stream, bool Large>
+  // Whole: padding lanes are stored with the input's padding (S = 4).
+  template <bool Stream, bool Large, bool Whole>
   void run(const T* p, T* q, std::size_t periods) const {
     constexpr std::size_t ahead = 8192 / sizeof(T);
     constexpr std::size_t line = 64 / sizeof(T);
@@ -81,7 +86,8 @@ class affine_structs {
         }
       }
       RB_UNROLL for (std::size_t v = 0; v < V; ++v) {
-        if constexpr (S == 4) store_masked(y[v], data_lanes(v), q + v * W);
+        if constexpr (S == 4 && Whole) y[v] = select(data_lanes(v), y[v], x[v][2]);  // x[v][2]: d = 0
+        if constexpr (S == 4 && !Whole) store_masked(y[v], data_lanes(v), q + v * W);
         else if constexpr (Stream) store_stream(y[v], q + v * W);
         else y[v].store_unaligned(q + v * W);
       }

@@ -33,7 +33,8 @@ void run_parallel(kernel_fn<T> fn, const batch_args<T>& args, std::size_t n_in, 
     for (std::size_t k = 0; k < n_out; ++k) out_c[k] = args.out[k] + first * (args.out_stride ? args.out_stride[k] : 1);
     // Chunks start at multiples of parallel_chunk elements, which keeps aligned planes aligned for
     // streaming stores; each thread fences its own before the region's closing barrier.
-    const batch_args<T> chunk{in_c, args.in_stride, args.uniform, out_c, args.out_stride, args.stream};
+    const batch_args<T> chunk{in_c, args.in_stride, args.uniform, out_c, args.out_stride, args.stream,
+                              args.whole_structs};
     fn(chunk, count);
   });
 }

@@ -306,11 +306,20 @@ bool run_struct_copy(const batch_args<T>& a, std::size_t n) {
   return false;
 }
 
+// The scalars after x y z of n structs of s scalars, copied from in to out (batch_args::whole_structs).
+template <class Arch, class T>
+void copy_struct_tails(const T* in, T* out, std::size_t n, std::size_t s) {
+  if (in == out || s <= 3) return;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t c = 3; c < s; ++c) out[i * s + c] = in[i * s + c];
+}
+
 // An affine_xyz operation on one array of xyz structs of S scalars, read and written in place of
 // its layout (driver/affine_structs.hpp). The first struct or more (up to where the output is
 // register-aligned, so that large calls can stream) and the last partial period plus one struct
 // go through the staged path: the direct loads reach two scalars either side of their periods.
-template <class Op, class T, class Arch, std::size_t S>
+// Whole: 16-byte points whose padding is copied (batch_args::whole_structs), so they stream too.
+template <class Op, class T, class Arch, std::size_t S, bool Whole>
 void run_affine_structs(const batch_args<T>& a, std::size_t n) {
   using K = affine_structs<T, Arch, S>;
   constexpr std::size_t W = K::W;
@@ -323,9 +332,10 @@ void run_affine_structs(const batch_args<T>& a, std::size_t n) {
       out[k] = a.out[k] + first * S;
     }
     run_staged<Op, T, Arch>(batch_args<T>{in, a.in_stride, a.uniform, out, a.out_stride, false}, count);
+    if constexpr (Whole) copy_struct_tails<Arch>(in[0], out[0], count, S);
   };
   std::size_t head = 1;
-  const bool stream = a.stream && S == 3;
+  const bool stream = a.stream && (S == 3 || Whole);
   if (stream)
     while (reinterpret_cast<std::uintptr_t>(a.out[0] + head * S) % (W * sizeof(T)) != 0 && head < W) ++head;
   if (n < head + K::structs + 1) {
@@ -338,12 +348,12 @@ void run_affine_structs(const batch_args<T>& a, std::size_t n) {
   const T* p = a.in[0] + head * S;
   T* q = a.out[0] + head * S;
   if (stream && reinterpret_cast<std::uintptr_t>(q) % (W * sizeof(T)) == 0) {
-    map.template run<true, true>(p, q, periods);
+    map.template run<true, true, Whole>(p, q, periods);
     stream_fence<Arch>();
   } else if (a.stream) {
-    map.template run<false, true>(p, q, periods);
+    map.template run<false, true, Whole>(p, q, periods);
   } else {
-    map.template run<false, false>(p, q, periods);
+    map.template run<false, false, Whole>(p, q, periods);
   }
   const std::size_t done = head + periods * K::structs;
   staged(done, n - done);
@@ -364,9 +374,16 @@ void run_batch(const batch_args<T>& a, std::size_t n) {
     // x y z in order and the same struct size on both sides; the output is either the input
     // itself or apart from it (checked_call rejects partial overlap).
     if (in_s.is_xyz() && out_s.is_xyz() && s == out_s.stride) {
-      if (s == 3) return run_affine_structs<Op, T, Arch, 3>(a, n);
+      if (s == 3) return run_affine_structs<Op, T, Arch, 3, false>(a, n);
       if constexpr (affine_structs<T, Arch, 4>::supported)
-        if (s == 4) return run_affine_structs<Op, T, Arch, 4>(a, n);
+        if (s == 4)
+          return a.whole_structs ? run_affine_structs<Op, T, Arch, 4, true>(a, n)
+                                 : run_affine_structs<Op, T, Arch, 4, false>(a, n);
+    }
+    if (a.whole_structs) {
+      run_staged<Op, T, Arch>(a, n);
+      copy_struct_tails<Arch>(a.in[0], a.out[0], n, a.in_stride[0]);
+      return;
     }
   }
   run_staged<Op, T, Arch>(a, n);
