@@ -2,7 +2,8 @@
 
 Functions are named after the C++ library's (so3_exp, quat_mul, se3_transform_points, ...), one per
 operation of operations(), generated from that list at import time. Rotation is a
-scipy.spatial.transform.Rotation-like class over the same kernels. Dispatch: active_isa(),
+scipy.spatial.transform.Rotation-like class over the same kernels; the module trajectory reads and
+writes trajectory files as arrays and computes evo's APE and RPE. Dispatch: active_isa(),
 available_isas(), compiled_isas(), force_isa(name), reset_isa(); threads: set_num_threads(n),
 num_threads(). Conventions (twist = (v, w), pose = [[R, p], [0, 1]]) are the C++ library's;
 quaternions are x y z w unless scalar_first=True.
@@ -16,6 +17,7 @@ from ._composite import (chain_body_jacobian, chain_forward_kinematics, chain_jo
                          stream_body_velocity, stream_spatial_velocity)
 from ._euler import euler_sequences
 from .rotation import Rotation
+from . import trajectory
 
 
 def operations():
@@ -32,4 +34,4 @@ __all__ = sorted(["Chain", "Rotation", "active_isa", "available_isas", "compiled
                   "screw_joint", "set_num_threads", "stream_body_velocity", "stream_spatial_velocity",
                   "chain_forward_kinematics", "chain_spatial_jacobian", "chain_body_jacobian",
                   "chain_joint_frames",
-                  "euler_sequences"] + list(_generated))
+                  "euler_sequences", "trajectory"] + list(_generated))

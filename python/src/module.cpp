@@ -1,6 +1,7 @@
 // The compiled part of the rigidbatch Python package: the operation list as data, the one generic
-// call, dispatch control and threads, and the chain object (its kernel constants are uniforms the
-// generic call passes on). Every Python function is built from these in rigidbatch/_functions.py.
+// call, dispatch control and threads, the chain object (its kernel constants are uniforms the
+// generic call passes on) and the trajectory layer (the submodule trajectory). Every Python
+// function is built from these in rigidbatch/_functions.py and rigidbatch/trajectory.py.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -8,6 +9,7 @@
 #include "rigidbatch/dispatch.hpp"
 #include "rigidbatch/operations.hpp"
 #include "run_operation.hpp"
+#include "trajectory_binding.hpp"
 
 namespace py = pybind11;
 
@@ -58,4 +60,5 @@ PYBIND11_MODULE(_rigidbatch, m) {
         "Threads a large batch is split over; 0 follows OpenMP (OMP_NUM_THREADS).");
   m.def("num_threads", &rigidbatch::num_threads, "The thread setting (0: OpenMP's default).");
   rigidbatch_python::bind_chain(m);
+  rigidbatch_python::bind_trajectory(m);
 }
