@@ -1,9 +1,9 @@
 """rigidbatch for numpy: SIMD-batched rigid-body kernels over arrays in the layouts users hold.
 
 Functions are named after the C++ library's (so3_exp, quat_mul, se3_transform_points, ...), one per
-operation of operations(), generated from that list at import time. Rotation is a
-scipy.spatial.transform.Rotation-like class over the same kernels; the module trajectory reads and
-writes trajectory files as arrays and computes evo's APE and RPE. Dispatch: active_isa(),
+operation of operations(), generated from that list at import time. Rotation and Slerp are
+scipy.spatial.transform's Rotation and Slerp over the same kernels; the module trajectory reads
+and writes trajectory files as arrays and computes evo's APE and RPE. Dispatch: active_isa(),
 available_isas(), compiled_isas(), force_isa(name), reset_isa(); threads: set_num_threads(n),
 num_threads(). Conventions (twist = (v, w), pose = [[R, p], [0, 1]]) are the C++ library's;
 quaternions are x y z w unless scalar_first=True.
@@ -17,6 +17,7 @@ from ._composite import (chain_body_jacobian, chain_forward_kinematics, chain_jo
                          stream_body_velocity, stream_spatial_velocity)
 from ._euler import euler_sequences
 from .rotation import Rotation
+from .slerp import Slerp
 from . import trajectory
 
 
@@ -29,7 +30,7 @@ def operations():
 _generated = _operation_functions()
 globals().update(_generated)
 
-__all__ = sorted(["Chain", "Rotation", "active_isa", "available_isas", "compiled_isas", "force_isa",
+__all__ = sorted(["Chain", "Rotation", "Slerp", "active_isa", "available_isas", "compiled_isas", "force_isa",
                   "num_threads", "operations", "prismatic_joint", "reset_isa", "revolute_joint", "run",
                   "screw_joint", "set_num_threads", "stream_body_velocity", "stream_spatial_velocity",
                   "chain_forward_kinematics", "chain_spatial_jacobian", "chain_body_jacobian",

@@ -15,6 +15,9 @@ from_rotvec(r).as_matrix() is one so3_exp. Differences from scipy (1.10) on purp
 - Euler sequences are those compiled into the library (euler_sequences()); others raise
   NotImplementedError.
 - as_quat and from_quat take scalar_first= (scipy 1.10 has no such flag; later versions do).
+- as_mrp of a half turn (w = 0, |p| = 1) is the vector part of the stored quaternion, as in scipy;
+  as the stored sign can differ (from_matrix above), so can that p (-p is the same rotation).
+- mean() of a single rotation is that rotation (scipy raises TypeError).
 """
 
 import numpy as np
@@ -97,6 +100,18 @@ class Rotation:
         # Kept as given (a copy: the caller may change theirs); quaternions on first use.
         r = np.deg2rad(r) if degrees else r.copy()
         return cls._of(None, single, rotvec=r)
+
+    @classmethod
+    def from_mrp(cls, mrp):
+        """From modified Rodrigues parameters p = u tan(angle / 4) ((3,) or (N, 3)): any p, |p| > 1
+        included (the same rotation as the shadow parameters -p / |p|^2)."""
+        p, single = _rows(_floats(mrp), 3, "mrp")
+        # q = (2 p, 1 - |p|^2) / (1 + |p|^2): unit for every p, so no normalisation.
+        s = np.einsum("ij,ij->i", p, p)[:, None]
+        q = np.empty((len(p), 4), p.dtype)
+        np.multiply(p, 2 / (1 + s), out=q[:, :3])
+        q[:, 3:] = (1 - s) / (1 + s)
+        return cls._of(q, single)
 
     @classmethod
     def from_matrix(cls, matrix):
@@ -185,6 +200,38 @@ class Rotation:
         if degrees:
             np.rad2deg(r, out=r)
         return self._result(r)
+
+    def as_mrp(self):
+        """Modified Rodrigues parameters (N, 3): of the quaternion with w >= 0, as scipy does, so
+        |p| <= 1 (angle <= pi); a half turn (w = 0) gives the unit axis of its stored quaternion."""
+        q = self._q
+        # q and -q are one rotation: p = xyz / (1 + w) of the one with w >= 0, whose denominator
+        # is at least 1.
+        sign = np.where(q[:, 3:] < 0, -1, 1).astype(q.dtype)
+        p = q[:, :3] * (sign / (1 + sign * q[:, 3:]))
+        return self._result(p)
+
+    def mean(self, weights=None):
+        """The chordal L2 mean, scipy's: the rotation whose quaternion is the eigenvector of the
+        largest eigenvalue of sum_i w_i q_i q_i^T (independent of each q_i's sign). One rotation."""
+        q = self._q
+        if weights is None:
+            w = np.ones(len(q))
+        else:
+            w = np.asarray(weights, dtype=np.float64)
+            if w.ndim != 1:
+                raise ValueError(f"rigidbatch.Rotation.mean: expected `weights` to be 1 dimensional, got shape {w.shape}")
+            if w.shape[0] != len(q):
+                raise ValueError(f"rigidbatch.Rotation.mean: expected `weights` to have one value per rotation, got "
+                                 f"{w.shape[0]} values and {len(q)} rotations")
+            if np.any(w < 0):
+                raise ValueError("rigidbatch.Rotation.mean: `weights` must be non-negative")
+        # The 4x4 sum in double precision for either dtype: float32 sums of many rotations would
+        # lose digits the eigenvector needs.
+        q64 = q.astype(np.float64)
+        k = (q64.T * w) @ q64
+        _, v = np.linalg.eigh(k)
+        return Rotation._of(v[:, -1].astype(q.dtype).reshape(1, 4), True)
 
     def as_euler(self, seq, degrees=False):
         axes, reverse = _euler.parse(seq)

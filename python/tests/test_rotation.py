@@ -206,3 +206,107 @@ def test_euler_sequences_come_from_the_operation_list(monkeypatch):
     monkeypatch.setattr(_rigidbatch, "operations", lambda: real + extra)
     assert {"ZXZ", "zxz"} <= set(rb.euler_sequences())
     assert rb._euler.operation("zxz", "to_quat", "ZXZ") == "euler_zxz_to_quat"
+
+
+# ---- modified Rodrigues parameters, the chordal mean and Slerp --------------------------------
+
+def edge_quats(dtype):
+    """Identity, half turns (w = 0, on and off the axes), near half turns on both sides of w = 0,
+    and the quaternions' negatives."""
+    c = np.sqrt(0.5)
+    q = np.array([[0, 0, 0, 1], [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [c, c, 0, 0], [0, -c, c, 0],
+                  [1, 0, 0, 1e-7], [1, 0, 0, -1e-7], [0, 0.6, 0.8, 1e-4], [0, 0, 0, -1], [-1, 0, 0, 0]])
+    return (q / np.linalg.norm(q, axis=1, keepdims=True)).astype(dtype)
+
+
+def test_as_mrp(rng, dtype):
+    q = np.concatenate([random_quats(rng, 300, dtype), edge_quats(dtype)])
+    ours = RR.from_quat(q).as_mrp()
+    assert ours.dtype == dtype and ours.shape == (len(q), 3)
+    # From the same stored quaternion scipy and rigidbatch pick the same one of p and its shadow,
+    # including at w = 0 (the half turns: |p| = 1 exactly).
+    close(ours, SR.from_quat(f64(q)).as_mrp(), dtype)
+    assert np.all(np.linalg.norm(f64(ours), axis=1) <= 1 + 4 * np.finfo(dtype).eps)
+    close(np.linalg.norm(f64(ours[301:306]), axis=1), np.ones(5), dtype)
+    close(ours[300], np.zeros(3), dtype)  # identity, also from -identity
+    close(ours[-2], np.zeros(3), dtype)
+    close(RR.from_quat(q[5]).as_mrp(), SR.from_quat(f64(q[5])).as_mrp(), dtype)
+    assert RR.from_quat(q[5]).as_mrp().shape == (3,)
+
+
+def test_from_mrp(rng, dtype):
+    # Inside, on and outside the unit ball (|p| > 1 is the shadow set: the same rotations again).
+    p = np.concatenate([rng.normal(size=(300, 3)) * 0.5, rng.normal(size=(100, 3)) * 3,
+                        [[0, 0, 0], [1, 0, 0], [0, -1, 0], [0.6, 0, 0.8], [1e-9, 0, 0], [0, 0, 1e4]]]).astype(dtype)
+    ours = RR.from_mrp(p)
+    same_rotation(ours.as_quat(), SR.from_mrp(f64(p)).as_quat(), dtype)
+    close(np.linalg.norm(f64(ours.as_quat()), axis=1), np.ones(len(p)), dtype)
+    # Back to |p| <= 1: p itself inside the ball, its shadow -p / |p|^2 outside.
+    inside = np.linalg.norm(f64(p), axis=1) < 1 - 1e-3
+    back = f64(ours.as_mrp())
+    close(back[inside], f64(p)[inside], dtype, scale=4)
+    outside = np.linalg.norm(f64(p), axis=1) > 1 + 1e-3
+    shadow = -f64(p)[outside] / np.sum(f64(p)[outside] ** 2, axis=1, keepdims=True)
+    close(back[outside], shadow, dtype, scale=4)
+    close(RR.from_mrp(p[2]).as_matrix(), SR.from_mrp(f64(p[2])).as_matrix(), dtype)
+    with pytest.raises(ValueError, match="`mrp`"):
+        RR.from_mrp(np.zeros((3, 4)))
+
+
+def test_mean(rng, dtype):
+    q = random_quats(rng, 200, dtype)
+    w = rng.uniform(0, 2, 200)
+    same_rotation(RR.from_quat(q).mean().as_quat(), SR.from_quat(f64(q)).mean().as_quat(), dtype, scale=4)
+    same_rotation(RR.from_quat(q).mean(w).as_quat(), SR.from_quat(f64(q)).mean(w).as_quat(), dtype, scale=4)
+    assert RR.from_quat(q).mean().single and RR.from_quat(q).mean().as_quat().dtype == dtype
+    # Concentrated rotations: the mean is near them and agrees with scipy's; the sign of each
+    # quaternion does not matter.
+    near = RR.from_rotvec(random_rotvecs(rng, 100, np.float64, max_angle=0.1)).as_quat()
+    near[::3] *= -1
+    near = near.astype(dtype)
+    same_rotation(RR.from_quat(near).mean().as_quat(), SR.from_quat(f64(near)).mean().as_quat(), dtype, scale=4)
+    # Edges: identities, one rotation, weights that keep only one, a half turn and its negative.
+    same_rotation(RR.identity(5, dtype=dtype).mean().as_quat(), [0, 0, 0, 1], dtype)
+    same_rotation(RR.from_quat(q[:1]).mean().as_quat(), q[0], dtype, scale=2)
+    same_rotation(RR.from_quat(q[0]).mean().as_quat(), q[0], dtype, scale=2)  # scipy: TypeError (documented)
+    keep = np.zeros(200)
+    keep[17] = 3
+    same_rotation(RR.from_quat(q).mean(keep).as_quat(), q[17], dtype, scale=2)
+    half = edge_quats(dtype)[[1, 10]]  # (1, 0, 0, 0) and (-1, 0, 0, 0)
+    same_rotation(RR.from_quat(half).mean().as_quat(), [1, 0, 0, 0], dtype)
+    with pytest.raises(ValueError, match="non-negative"):
+        RR.from_quat(q[:2]).mean([1, -1])
+    with pytest.raises(ValueError, match="one value per rotation"):
+        RR.from_quat(q[:2]).mean([1])
+    with pytest.raises(ValueError, match="1 dimensional"):
+        RR.from_quat(q[:2]).mean([[1, 1]])
+
+
+def test_slerp(rng, dtype):
+    from scipy.spatial.transform import Slerp as SSlerp
+    times = np.cumsum(rng.uniform(0.1, 1, 40))
+    q = random_quats(rng, 40, dtype)
+    t = np.concatenate([rng.uniform(times[0], times[-1], 500), times, [times[0], times[-1]]])
+    ours = rb.Slerp(times, RR.from_quat(q))(t)
+    theirs = SSlerp(times, SR.from_quat(f64(q)))(t)
+    assert ours.as_quat().dtype == dtype and len(ours) == len(t)
+    same_rotation(ours.as_quat(), theirs.as_quat(), dtype, scale=4)
+    one = rb.Slerp(times, RR.from_quat(q))(t[3])
+    assert one.single
+    same_rotation(one.as_quat(), theirs[3].as_quat(), dtype, scale=4)
+    # Edges: equal neighbours (an angle of 0), an exact half turn (dot 0: both take the same arc),
+    # neighbours given with opposite signs (the shorter arc either way), a key time itself.
+    c = np.sqrt(0.5)
+    keys = np.array([[0, 0, 0, 1], [0, 0, 0, 1], [1, 0, 0, 0], [-c, 0, 0, -c], [0, c, 0, c]], dtype)
+    kt = np.array([0.0, 1, 2, 3, 4])
+    tt = np.linspace(0, 4, 41)
+    same_rotation(rb.Slerp(kt, RR.from_quat(keys))(tt).as_quat(), SSlerp(kt, SR.from_quat(f64(keys)))(tt).as_quat(),
+                  dtype, scale=4)
+    with pytest.raises(ValueError, match="within the range"):
+        rb.Slerp(kt, RR.from_quat(keys))([4.5])
+    with pytest.raises(ValueError, match="strictly increasing"):
+        rb.Slerp([0, 1, 1, 2, 3], RR.from_quat(keys))
+    with pytest.raises(ValueError, match="at least 2"):
+        rb.Slerp([0], RR.from_quat(keys[:1]))
+    with pytest.raises(ValueError, match="as many `times`"):
+        rb.Slerp([0, 1], RR.from_quat(keys))
