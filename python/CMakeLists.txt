@@ -41,5 +41,9 @@ if(RIGIDBATCH_BUILD_TESTS)
     set_tests_properties(python.${name} PROPERTIES
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};RIGIDBATCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};RIGIDBATCH_TRAJECTORY_DATA=${RIGIDBATCH_TRAJECTORY_DATA}"
       TIMEOUT 600)
+    # The command-line tool, whose ape/rpe --json the trajectory metrics are compared with.
+    if(TARGET rigidbatch_cli)
+      set_property(TEST python.${name} APPEND PROPERTY ENVIRONMENT "RIGIDBATCH_CLI=$<TARGET_FILE:rigidbatch_cli>")
+    endif()
   endforeach()
 endif()

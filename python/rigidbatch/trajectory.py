@@ -9,6 +9,7 @@ The C++ layer rigidbatch::trajectory (README, "Trajectories") does the work, wit
     write("out.csv", traj)                    # .npy, .csv (EuRoC), .kitti from the name, else TUM
     ape("gt.txt", "est.txt", align="se3")     # {'pairs', 'rmse', 'mean', 'median', 'std', 'min', 'max'}
     rpe(traj_gt, traj_est, delta=1, relation="angle_deg")
+    transform_cloud("scan.ply", "moved.ply", pose)   # one (4, 4) pose applied to a .xyz/.npy/.ply file
 
 The metrics take a file name or a Trajectory (also a tuple (timestamps, translations, quaternions)
 or (timestamps, poses)) for either argument, and return what `rigidbatch ape|rpe --json` prints.
@@ -226,4 +227,25 @@ def rpe(ref, est, delta=1, relation="trans", max_diff=0.01, *, ref_format="auto"
     return _core.rpe(r, e, int(delta), relation, _max_diff(max_diff, "rpe"))
 
 
-__all__ = ["FileError", "Trajectory", "ape", "read", "rpe", "write"]
+def transform_cloud(input, output, pose, format="auto", *, chunk_points=1 << 16):
+    """Applies one pose ((4, 4) or (3, 4) [R | t]) to every point of a point-cloud file, streamed in
+    chunks of chunk_points points (memory stays bounded), into output in the same format.
+
+    format: "auto" (from the input's extension: .xyz or .txt, .npy, .ply), "xyz", "npy" or "ply".
+    xyz text is read and written in double, one "x y z[ anything]" a line (the rest copied);
+    .npy (N, 3) or (N, 4) float32/float64 (the fourth column copied); binary little-endian PLY with
+    float or double x y z (normals rotated, other properties and elements copied). float files
+    are transformed in float: the points are those of se3_transform_points on the same numbers,
+    bit for bit. The output appears only when complete. Returns {'format', 'float32', 'points',
+    'chunks', 'bytes_read', 'bytes_written'}."""
+    g = np.asarray(pose, dtype=np.float64)
+    if g.shape not in ((4, 4), (3, 4)):
+        raise ValueError(f"rigidbatch.trajectory.transform_cloud: `pose` must have shape (4, 4) or (3, 4), got {g.shape}")
+    if isinstance(chunk_points, bool) or not isinstance(chunk_points, (int, np.integer)) or chunk_points < 1:
+        raise ValueError(f"rigidbatch.trajectory.transform_cloud: chunk_points must be a positive integer, not "
+                         f"{chunk_points!r}")
+    planes = [float(g[r, c]) for r in range(3) for c in range(3)] + [float(g[r, 3]) for r in range(3)]
+    return _core.transform_cloud(_path(input, "input"), _path(output, "output"), planes, format, int(chunk_points))
+
+
+__all__ = ["FileError", "Trajectory", "ape", "read", "rpe", "transform_cloud", "write"]

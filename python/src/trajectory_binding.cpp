@@ -1,5 +1,6 @@
-// rigidbatch.trajectory's compiled part: files to numpy arrays and back, and evo's metrics on pose
-// streams held in C++ (read from a file or made from arrays). The Python layer
+// rigidbatch.trajectory's compiled part: files to numpy arrays and back, evo's metrics on pose
+// streams held in C++ (read from a file or made from arrays), and a pose applied to a point-cloud
+// file. The Python layer
 // (rigidbatch/trajectory.py) checks shapes and dtypes and passes C-contiguous arrays; this file
 // copies between them and the pose_stream planes with the GIL released, as it does the reading,
 // writing and metrics themselves.
@@ -8,11 +9,13 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "rigidbatch/trajectory/cloud_io.hpp"
 #include "rigidbatch/trajectory/io.hpp"
 #include "rigidbatch/trajectory/metrics.hpp"
 
@@ -274,6 +277,30 @@ py::dict rpe(const stream& ref, const stream& est, std::size_t delta, const std:
   return statistics_dict(s);
 }
 
+// One pose (12 doubles: R row-major, then t) applied to a point-cloud file, streamed.
+py::dict transform_cloud(const std::string& in, const std::string& out, const std::array<double, 12>& pose,
+                         const std::string& fmt, std::size_t chunk_points) {
+  tr::cloud_options opt;
+  opt.fmt = tr::parse_cloud_format(fmt);
+  if (chunk_points == 0) throw py::value_error("rigidbatch.trajectory.transform_cloud: chunk_points must be positive");
+  opt.chunk_points = chunk_points;
+  double g[12];
+  for (std::size_t k = 0; k < 12; ++k) g[k] = pose[k];
+  tr::cloud_stats st;
+  {
+    py::gil_scoped_release release;
+    st = tr::transform_cloud(in, out, g, opt);
+  }
+  py::dict d;
+  d["format"] = tr::cloud_format_name(st.fmt);
+  d["float32"] = st.f32;
+  d["points"] = st.points;
+  d["chunks"] = st.chunks;
+  d["bytes_read"] = st.bytes_read;
+  d["bytes_written"] = st.bytes_written;
+  return d;
+}
+
 }  // namespace
 
 void bind_trajectory(py::module_& parent) {
@@ -305,6 +332,8 @@ void bind_trajectory(py::module_& parent) {
   m.def("stream", &stream_of_arrays, py::arg("timestamps"), py::arg("translations"), py::arg("quaternions"),
         py::arg("poses"), py::arg("scalar_first"));
   m.def("ape", &ape, py::arg("ref"), py::arg("est"), py::arg("align"), py::arg("max_diff"));
+  m.def("transform_cloud", &transform_cloud, py::arg("input"), py::arg("output"), py::arg("pose"), py::arg("format"),
+        py::arg("chunk_points"));
   m.def("rpe", &rpe, py::arg("ref"), py::arg("est"), py::arg("delta"), py::arg("relation"), py::arg("max_diff"));
 }
 

@@ -297,3 +297,90 @@ def test_real_data_matches_evo(case):
         relative(in_memory[key], se3[key], 1e-12)
     assert in_memory["pairs"] == pairs
     relative(rt.rpe(r, e, relation="angle_deg")["rmse"], rpe_deg, 1e-7)
+
+
+# ---- a pose applied to point-cloud files ------------------------------------------------------
+
+def cloud_pose(rng):
+    t, p, q = stamped(rng, 1, np.float64)
+    return rb.pose_from_translation_quat(p, q)[0]
+
+
+@pytest.mark.parametrize("columns", [3, 4])
+def test_transform_cloud_npy_is_the_kernel_bit_for_bit(tmp_path, rng, dtype, columns):
+    g = cloud_pose(rng)
+    pts = (rng.normal(size=(5000, columns)) * 10).astype(dtype)
+    np.save(tmp_path / "in.npy", pts)
+    st = rt.transform_cloud(tmp_path / "in.npy", tmp_path / "out.npy", g, chunk_points=1000)
+    assert st["format"] == "npy" and st["points"] == 5000 and st["chunks"] == 5
+    assert st["float32"] == (dtype == np.float32)
+    out = np.load(tmp_path / "out.npy")
+    assert out.dtype == dtype and out.shape == pts.shape
+    # float files in float, with the pose rounded to float: as the kernel does on the same numbers.
+    want = rb.se3_transform_points(g.astype(dtype), np.ascontiguousarray(pts[:, :3]))
+    np.testing.assert_array_equal(out[:, :3], want)
+    if columns == 4:
+        np.testing.assert_array_equal(out[:, 3], pts[:, 3])  # the fourth column is copied
+
+
+def test_transform_cloud_xyz_and_ply(tmp_path, rng):
+    g = cloud_pose(rng)
+    pts = rng.normal(size=(300, 3)) * 5
+    lines = ["# a scan"] + [f"{x!r} {y!r}\t{z!r} 255 0 17" for x, y, z in pts]
+    (tmp_path / "in.xyz").write_text("\n".join(lines) + "\n")
+    st = rt.transform_cloud(tmp_path / "in.xyz", tmp_path / "out.xyz", g[:3])
+    assert st["format"] == "xyz" and st["points"] == 300 and not st["float32"]
+    out_lines = (tmp_path / "out.xyz").read_text().splitlines()
+    assert out_lines[0] == "# a scan" and all(line.endswith(" 255 0 17") for line in out_lines[1:])
+    got = np.array([[float(v) for v in line.split()[:3]] for line in out_lines[1:]])
+    np.testing.assert_array_equal(got, rb.se3_transform_points(g, pts))  # shortest digits: exact
+    # Binary PLY: float x y z and a colour byte, which is copied.
+    rec = np.zeros(300, dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1")])
+    rec["x"], rec["y"], rec["z"] = pts.T.astype(np.float32)
+    rec["red"] = np.arange(300) % 256
+    header = ("ply\nformat binary_little_endian 1.0\nelement vertex 300\nproperty float x\nproperty float y\n"
+              "property float z\nproperty uchar red\nend_header\n").encode()
+    (tmp_path / "in.ply").write_bytes(header + rec.tobytes())
+    st = rt.transform_cloud(tmp_path / "in.ply", tmp_path / "out.ply", g)
+    assert st["format"] == "ply" and st["float32"] and st["points"] == 300
+    data = (tmp_path / "out.ply").read_bytes()
+    assert data.startswith(header)
+    out = np.frombuffer(data[len(header):], dtype=rec.dtype)
+    np.testing.assert_array_equal(out["red"], rec["red"])
+    want = rb.se3_transform_points(g.astype(np.float32), np.stack([rec["x"], rec["y"], rec["z"]], axis=1))
+    np.testing.assert_array_equal(np.stack([out["x"], out["y"], out["z"]], axis=1), want)
+
+
+def test_transform_cloud_errors(tmp_path):
+    (tmp_path / "bad.xyz").write_text("1 2 3\n4 5 nan\n")
+    with pytest.raises(rt.FileError, match=r"bad\.xyz:2: field 3 \(z\): expected a finite number, found 'nan'"):
+        rt.transform_cloud(tmp_path / "bad.xyz", tmp_path / "out.xyz", np.eye(4))
+    assert not (tmp_path / "out.xyz").exists()  # nothing written on an error
+    (tmp_path / "a.ply").write_bytes(b"ply\nformat ascii 1.0\nelement vertex 0\nend_header\n")
+    with pytest.raises(rt.FileError, match="ascii"):
+        rt.transform_cloud(tmp_path / "a.ply", tmp_path / "b.ply", np.eye(4))
+    with pytest.raises(ValueError, match="`pose` must have shape"):
+        rt.transform_cloud(tmp_path / "bad.xyz", tmp_path / "out.xyz", np.eye(3))
+    with pytest.raises(ValueError, match="chunk_points"):
+        rt.transform_cloud(tmp_path / "bad.xyz", tmp_path / "out.xyz", np.eye(4), chunk_points=0)
+
+
+def test_metrics_are_the_command_line_tools(tmp_path, rng):
+    # `rigidbatch ape|rpe --json` on the same files prints the same dict (its numbers in the
+    # shortest form that reads back the same, so equal, not close). ctest gives the tool's path.
+    cli = os.environ.get("RIGIDBATCH_CLI")
+    if not cli or not Path(cli).exists():
+        pytest.skip("no command-line tool given (RIGIDBATCH_CLI): skipped")
+    import json
+    import subprocess
+    t, p, q = stamped(rng, 500, np.float64)
+    rt.write(tmp_path / "ref.txt", rt.Trajectory(t, p, q))
+    p_est = p + rng.normal(size=p.shape) * 0.01
+    rt.write(tmp_path / "est.txt", rt.Trajectory(t[::2] + 0.003, p_est[::2] * 1.1, q[::2]))
+    calls = [(["ape", "--align", "sim3"], lambda a, b: rt.ape(a, b, align="sim3")),
+             (["ape"], lambda a, b: rt.ape(a, b)),
+             (["rpe", "--delta", "3", "--relation", "angle_deg"], lambda a, b: rt.rpe(a, b, 3, "angle_deg"))]
+    for args, ours in calls:
+        out = subprocess.run([cli, args[0], str(tmp_path / "ref.txt"), str(tmp_path / "est.txt"), "--json"] + args[1:],
+                             check=True, capture_output=True, text=True).stdout
+        assert json.loads(out) == ours(tmp_path / "ref.txt", tmp_path / "est.txt"), args
