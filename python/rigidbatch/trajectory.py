@@ -210,9 +210,10 @@ def ape(ref, est, align="none", max_diff=0.01, *, ref_format="auto", est_format=
     applies to their quaternions). align: "none", "se3" or "sim3" (Umeyama's fit of the estimate's
     positions onto the reference's). max_diff: the largest stamp difference of a pair, seconds.
     Returns {'pairs', 'rmse', 'mean', 'median', 'std', 'min', 'max'}."""
+    m = _max_diff(max_diff, "ape")
     r = _stream(ref, ref_format, ref_times, scalar_first, "ref")
     e = _stream(est, est_format, est_times, scalar_first, "est")
-    return _core.ape(r, e, align, _max_diff(max_diff, "ape"))
+    return _core.ape(r, e, align, m)
 
 
 def rpe(ref, est, delta=1, relation="trans", max_diff=0.01, *, ref_format="auto", est_format="auto",
@@ -222,9 +223,10 @@ def rpe(ref, est, delta=1, relation="trans", max_diff=0.01, *, ref_format="auto"
     arguments and the result as for ape."""
     if isinstance(delta, bool) or not isinstance(delta, (int, np.integer)) or delta < 1:
         raise ValueError(f"rigidbatch.trajectory.rpe: delta must be a positive integer, not {delta!r}")
+    m = _max_diff(max_diff, "rpe")
     r = _stream(ref, ref_format, ref_times, scalar_first, "ref")
     e = _stream(est, est_format, est_times, scalar_first, "est")
-    return _core.rpe(r, e, int(delta), relation, _max_diff(max_diff, "rpe"))
+    return _core.rpe(r, e, int(delta), relation, m)
 
 
 def transform_cloud(input, output, pose, format="auto", *, chunk_points=1 << 16):
