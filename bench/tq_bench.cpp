@@ -1,4 +1,4 @@
-// Translation + quaternion pose rows (7 planes): compose, inverse, relative and points, beside the
+// Translation + quaternion pose rows (7 planes): compose, inverse, relative, interpolate and points, beside the
 // scalar reference and the loop a user writes by hand over Eigen::Quaternion + Eigen::Vector3
 // pairs. Compare tq_compose with se3_compose (12 planes) at 4 Mi: 84 bytes per element (float)
 // instead of 144.
@@ -53,6 +53,41 @@ void put_qt(soa_batch<T, K>& b, std::size_t i, const qt<T>& g) {
   b(i, 3) = g.q.w(), b(i, 4) = g.q.x(), b(i, 5) = g.q.y(), b(i, 6) = g.q.z();
 }
 
+template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
+template <class T>
+M3<T> hat3(const V3<T>& w) {
+  M3<T> W;
+  W << T(0), -w.z(), w.y(), w.z(), T(0), -w.x(), -w.y(), w.x(), T(0);
+  return W;
+}
+
+// The screw geodesic a exp(t log(a^{-1} b)) as a user writes it over Eigen types: the relative
+// pose, its quaternion on the w >= 0 side, AngleAxis for the rotation vector, J^{-1} and J as
+// 3x3 matrices (closed forms, their leading series for small angles).
+template <class T>
+qt<T> eigen_geodesic(const qt<T>& a, const qt<T>& b, T t) {
+  using std::cos;
+  using std::sin;
+  using std::tan;
+  const Q<T> qc = a.q.conjugate();
+  Q<T> dq = qc * b.q;
+  if (dq.w() < T(0)) dq.coeffs() = -dq.coeffs();
+  const Eigen::AngleAxis<T> aa(dq);
+  const V3<T> phi = aa.axis() * aa.angle();
+  const T theta = aa.angle();
+  const M3<T> W = hat3(phi), I = M3<T>::Identity();
+  const T small = sizeof(T) == 4 ? T(1e-2) : T(1e-4);
+  const T d = theta < small ? T(1) / T(12) : (T(1) - theta / (T(2) * tan(theta / T(2)))) / (theta * theta);
+  const V3<T> rho = (I - W / T(2) + d * W * W) * (qc * (b.t - a.t));
+  const T s = theta * t;
+  const T bj = s < small ? T(0.5) : (T(1) - cos(s)) / (s * s);
+  const T cj = s < small ? T(1) / T(6) : (s - sin(s)) / (s * s * s);
+  const M3<T> Ws = W * t;
+  const V3<T> step_t = (I + bj * Ws + cj * Ws * Ws) * (rho * t);
+  const Q<T> step_q(Eigen::AngleAxis<T>(s, aa.axis()));
+  return {a.q * step_q, a.q * step_t + a.t};
+}
+
 template <class T>
 void register_tq_ops() {
   using pair = std::pair<qt<T>, qt<T>>;
@@ -95,6 +130,44 @@ void register_tq_ops() {
         store);
   };
   register_op(relative);
+
+  // Per-element t in [0, 1], as when resampling a pose stream.
+  soa_op<T, 15, 7> interp;
+  interp.name = "tq_interpolate";
+  interp.make_input = [=](std::size_t n, std::uint64_t s) {
+    soa_batch<T, 1> t(n);
+    const auto u = random_points<T>(n, s + 9, 0.5);
+    for (std::size_t i = 0; i < n; ++i) t(i, 0) = u(i, 0) + T(0.5);
+    return join(two(n, s), t);
+  };
+  interp.rigidbatch = [](const auto& in, auto& out) {
+    tq_interpolate(components<7>(in, 0), components<7>(in, 7), in.plane(14), out);
+  };
+  interp.reference = [](const auto& in, auto& out) {
+    for (std::size_t i = 0; i < in.size(); ++i)
+      put_tq(out, i, reference::tq_interpolate<T>(tq_at(in, i), tq_at(in, i, 7), in(i, 14)));
+  };
+  interp.eigen = [=](const auto& in) {
+    using triple = std::pair<pair, T>;
+    std::vector<triple> v(in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) v[i] = {{qt_at(in, i), qt_at(in, i, 7)}, in(i, 14)};
+    return aos_loop<T, 7, triple, qt<T>>(
+        std::move(v), [](const triple& x) { return eigen_geodesic(x.first.first, x.first.second, x.second); }, store);
+  };
+  register_op(interp);
+
+  // One t for every pair (mid-points of a stream).
+  soa_op<T, 14, 7> interp_one;
+  interp_one.name = "tq_interpolate_one";
+  interp_one.make_input = two;
+  interp_one.rigidbatch = [](const auto& in, auto& out) {
+    tq_interpolate(components<7>(in, 0), components<7>(in, 7), T(0.375), out);
+  };
+  interp_one.reference = [](const auto& in, auto& out) {
+    for (std::size_t i = 0; i < in.size(); ++i)
+      put_tq(out, i, reference::tq_interpolate<T>(tq_at(in, i), tq_at(in, i, 7), T(0.375)));
+  };
+  register_op(interp_one);
 
   soa_op<T, 7, 7> inverse;
   inverse.name = "tq_inverse";

@@ -25,6 +25,24 @@ void tq_inverse(const_tq_view<double> g, tq_view<double> ginv);
 void tq_relative(const_tq_view<float> a, const_tq_view<float> b, tq_view<float> c);
 void tq_relative(const_tq_view<double> a, const_tq_view<double> b, tq_view<double> c);
 
+// The SE(3) geodesic c = a exp(t log(a^{-1} b)) of se3_interpolate: a constant-twist (screw)
+// motion, not a slerp of q beside a lerp of t, so a stream resampled in either form gives the same
+// poses up to rounding. The log's rotation is that of the w >= 0 representative of qa* qb (angle
+// theta in [0, pi]), the shorter way whichever of q and -q each input holds: -qb gives the same
+// result bit for bit, -qa the same poses with c.q negated. Along the path c.q = qa exp(t phi / 2):
+// t = 0 gives a exactly; t = 1 gives b up to rounding, with c.q = +qb where qa . qb >= 0 and -qb
+// otherwise (the same rotation); a = b gives a for every t, up to rounding. A half turn between a
+// and b (theta = pi) has two shortest screws, one about each direction of the axis; the one taken
+// is decided by the sign of the computed w of qa* qb, so within rounding of pi either may come out
+// (as in se3_interpolate); further from pi the path is the shorter one. t outside [0, 1]
+// extrapolates. t is per element (a.size() scalars, not null) or one t for all pairs. Error: that
+// of relative + log + exp + compose, within 4x the products' bound, translation relative to
+// max(1, |ta| + |tb|). A NaN or Inf in a, b or t makes all 7 outputs non-finite.
+void tq_interpolate(const_tq_view<float> a, const_tq_view<float> b, const float* t, tq_view<float> c);
+void tq_interpolate(const_tq_view<double> a, const_tq_view<double> b, const double* t, tq_view<double> c);
+void tq_interpolate(const_tq_view<float> a, const_tq_view<float> b, float t, tq_view<float> c);
+void tq_interpolate(const_tq_view<double> a, const_tq_view<double> b, double t, tq_view<double> c);
+
 // q = R(g) p + t, one pose per point.
 void tq_transform_points(const_tq_view<float> g, const_vec3_view<float> p, vec3_view<float> q);
 void tq_transform_points(const_tq_view<double> g, const_vec3_view<double> p, vec3_view<double> q);

@@ -37,22 +37,27 @@ RB_KERNEL B se3_inverse_jacobian_d(const rodrigues_coefficients<B>& k) {
   return select(small, series, (B(1) - half_cot) / select(small, B(1), t2));
 }
 
-// g = exp(xi theta): R = I + a hat(phi) + b hat(phi)^2, p = J rho with J = I + b hat(phi) +
-// c hat(phi)^2 and c = (theta - sin theta)/theta^3 = (1 - a)/theta^2. Any finite phi (theta is not
-// limited to pi). A non-finite input makes all 12 outputs non-finite.
+// c = (theta - sin theta)/theta^3 = (1 - a)/theta^2, the coefficient of hat(phi)^2 in
+// J = I + b hat(phi) + c hat(phi)^2, with its series below se3_series_theta2.
+template <class B>
+RB_KERNEL B se3_jacobian_c(const rodrigues_coefficients<B>& k) {
+  using T = typename B::value_type;
+  const auto small = k.theta2 < B(se3_series_theta2<T>);
+  const B t2 = k.theta2;
+  const B series = fma(fma(fma(B(T(-1) / T(362880)), t2, B(T(1) / T(5040))), t2, B(T(-1) / T(120))), t2,
+                       B(T(1) / T(6)));
+  return select(small, series, (B(1) - k.a) / select(small, B(1), t2));
+}
+
+// g = exp(xi theta): R = I + a hat(phi) + b hat(phi)^2, p = J rho (se3_jacobian_c). Any finite phi
+// (theta is not limited to pi). A non-finite input makes all 12 outputs non-finite.
 template <class B>
 RB_KERNEL void se3_exp(const B* xi, B* g) {
   const B* rho = xi;
   const B* phi = xi + 3;
   const auto k = rodrigues(phi[0], phi[1], phi[2]);
   rodrigues_matrix(phi[0], phi[1], phi[2], k.a, k.b, g);
-  using T = typename B::value_type;
-  const auto small = k.theta2 < B(se3_series_theta2<T>);
-  const B t2 = k.theta2;
-  const B series = fma(fma(fma(B(T(-1) / T(362880)), t2, B(T(1) / T(5040))), t2, B(T(-1) / T(120))), t2,
-                       B(T(1) / T(6)));
-  const B c = select(small, series, (B(1) - k.a) / select(small, B(1), t2));
-  se3_jacobian_apply(phi, k.b, c, rho, g + 9);
+  se3_jacobian_apply(phi, k.b, se3_jacobian_c(k), rho, g + 9);
   const B poison = nonfinite_poison(xi, 6);
   RB_UNROLL for (int i = 0; i < 12; ++i) g[i] += poison;
 }

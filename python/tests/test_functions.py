@@ -254,6 +254,27 @@ def test_tq(rng, dtype):
     close(rb.tq_compose(sf, sf, scalar_first=True)[:, [0, 1, 2, 4, 5, 6, 3]], rb.tq_compose(a, a), dtype, scale=0)
 
 
+@covers("tq_interpolate")
+def test_tq_interpolate(rng, dtype):
+    # The screw geodesic a expm(t logm(a^-1 b)) of the 4x4 poses, and the same poses as se3_interpolate.
+    a, b = tq_rows(rng, 50, dtype), tq_rows(rng, 50, dtype)
+    a[:, :3] /= 5
+    b[:, :3] /= 5
+    t = rng.uniform(-0.5, 1.5, 50)
+    A, B = tq_pose(a), tq_pose(b)
+    expected = A @ ref.se3_exp(ref.se3_log(np.linalg.inv(A) @ B) * t[:, None])
+    c = rb.tq_interpolate(a, b, t.astype(dtype))
+    close(tq_pose(c), expected, dtype, scale=40)
+    close(tq_pose(c), rb.se3_interpolate(A.astype(dtype), B.astype(dtype), t.astype(dtype)), dtype, scale=40)
+    close(rb.tq_interpolate(a, b, 0.0), a, dtype, scale=4)
+    # t = 1 gives b, its quaternion up to sign (the shorter way from qa reaches -qb where qa . qb < 0).
+    end = f64(rb.tq_interpolate(a, b, 1.0))
+    sign = np.where(np.sum(end[:, 3:] * f64(b)[:, 3:], axis=1, keepdims=True) < 0, -1.0, 1.0)
+    close(np.concatenate([end[:, :3], end[:, 3:] * sign], axis=1), b, dtype, scale=16)
+    one = rb.tq_interpolate(a, b, 0.25)
+    close(one, rb.tq_interpolate(a, b, np.full(50, 0.25, dtype)), dtype, scale=0)
+
+
 # Screws, wrenches, velocities.
 def twists(rng, n, dtype):
     xi = rng.normal(size=(n, 6))

@@ -37,53 +37,60 @@ constexpr T se3_series_angle() {
   return T(1e-2);
 }
 
-// exp of the twist coordinates xi theta = (rho, phi), theta = |phi|. For theta > 0 this is the
-// notes' Property 6 with |w| = 1 (erratum: p = (I - e^{w theta})(w x v) + w w^T v theta, where
-// w = phi / theta and v = rho / theta); for phi = 0 it is the pure translation (I, rho). For small
-// theta, p = J rho with the series of J = I + b hat(phi) + c hat(phi)^2.
+// The translation of exp(xi theta) for the twist coordinates (rho, phi), theta = |phi|. For
+// theta > 0 this is the notes' Property 6 with |w| = 1 (erratum: p = (I - e^{w theta})(w x v) +
+// w w^T v theta, where w = phi / theta and v = rho / theta); for phi = 0 it is rho (a pure
+// translation). For small theta, p = J rho with the series of J = I + b hat(phi) + c hat(phi)^2.
 template <class T>
-Pose<T> se3_exp(const Vec6<T>& xi) {
-  const Vec3<T> rho = xi.template head<3>(), phi = xi.template tail<3>();
+Vec3<T> se3_exp_translation(const Vec3<T>& phi, const Vec3<T>& rho) {
   const T theta = phi.norm();
-  Pose<T> g;
-  g.R = so3_exp(phi);
-  if (theta == T(0)) {
-    g.p = rho;
-  } else if (theta < se3_series_angle<T>()) {
+  if (theta == T(0)) return rho;
+  if (theta < se3_series_angle<T>()) {
     const T t2 = theta * theta;
     const T b = T(1) / T(2) - t2 / T(24) + t2 * t2 / T(720) - t2 * t2 * t2 / T(40320);
     const T c = T(1) / T(6) - t2 / T(120) + t2 * t2 / T(5040) - t2 * t2 * t2 / T(362880);
     const Mat3<T> W = hat(phi);
-    g.p = (Mat3<T>::Identity() + b * W + c * W * W) * rho;
-  } else {
-    const Vec3<T> w = phi / theta, v = rho / theta;
-    g.p = (Mat3<T>::Identity() - g.R) * w.cross(v) + w * w.dot(v) * theta;
+    return (Mat3<T>::Identity() + b * W + c * W * W) * rho;
   }
+  const Vec3<T> w = phi / theta, v = rho / theta;
+  return (Mat3<T>::Identity() - so3_exp(phi)) * w.cross(v) + w * w.dot(v) * theta;
+}
+
+// exp of the twist coordinates xi theta = (rho, phi): (so3_exp(phi), se3_exp_translation).
+template <class T>
+Pose<T> se3_exp(const Vec6<T>& xi) {
+  const Vec3<T> rho = xi.template head<3>(), phi = xi.template tail<3>();
+  Pose<T> g;
+  g.R = so3_exp(phi);
+  g.p = se3_exp_translation(phi, rho);
   return g;
 }
 
-// log with theta in [0, pi]: phi = so3_log(R); then v solves A v = p with
+// rho of the log, given its rotation part phi (theta = |phi| in [0, pi]): v solves A v = p with
 // A = (I - e^{w theta}) hat(w) + w w^T theta (the notes' Property 7), and rho = v theta. For small
 // theta, rho = J^{-1} p with the series of J^{-1} = I - hat(phi)/2 + d hat(phi)^2.
-// A is formed from e^{w theta} = so3_exp(phi), not from R itself: an R that is orthonormal only
+// A is formed from e^{w theta} = so3_exp(phi), not from a given R: an R that is orthonormal only
 // up to rounding (delta) would put an error delta / theta into I - R, and so into rho.
 template <class T>
-Vec6<T> se3_log(const Pose<T>& g) {
-  const Vec3<T> phi = so3_log(g.R);
+Vec3<T> se3_log_translation(const Vec3<T>& phi, const Vec3<T>& p) {
   const T theta = phi.norm();
-  Vec3<T> rho;
-  if (theta == T(0)) {
-    rho = g.p;
-  } else if (theta < se3_series_angle<T>()) {
+  if (theta == T(0)) return p;
+  if (theta < se3_series_angle<T>()) {
     const T t2 = theta * theta;
     const T d = T(1) / T(12) + t2 / T(720) + t2 * t2 / T(30240) + t2 * t2 * t2 / T(1209600);
     const Mat3<T> W = hat(phi);
-    rho = (Mat3<T>::Identity() - W / T(2) + d * W * W) * g.p;
-  } else {
-    const Vec3<T> w = phi / theta;
-    const Mat3<T> A = (Mat3<T>::Identity() - so3_exp(phi)) * hat(w) + w * w.transpose() * theta;
-    rho = A.partialPivLu().solve(g.p) * theta;
+    return (Mat3<T>::Identity() - W / T(2) + d * W * W) * p;
   }
+  const Vec3<T> w = phi / theta;
+  const Mat3<T> A = (Mat3<T>::Identity() - so3_exp(phi)) * hat(w) + w * w.transpose() * theta;
+  return A.partialPivLu().solve(p) * theta;
+}
+
+// log with theta in [0, pi]: phi = so3_log(R), rho = se3_log_translation(phi, p).
+template <class T>
+Vec6<T> se3_log(const Pose<T>& g) {
+  const Vec3<T> phi = so3_log(g.R);
+  const Vec3<T> rho = se3_log_translation(phi, g.p);
   Vec6<T> xi;
   // Element by element: GCC 12 warns (array-bounds) on Eigen's packet copy of a Vec3<float> here.
   for (int k = 0; k < 3; ++k) xi(k) = rho(k), xi(3 + k) = phi(k);
