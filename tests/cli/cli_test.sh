@@ -109,6 +109,23 @@ for a, b in zip(src[:3], [out[0], out[2], out[3]]):
 mid = out[1]
 assert mid[0] == 1.25 and abs(mid[4] - math.sin(0.05)) < 1e-9 and abs(mid[7] - math.cos(0.05)) < 1e-9, mid
 PY
+  # TUM input is interpolated as t + q (tq_interpolate), .npy as 12-plane poses (se3_interpolate):
+  # on a stream turning 0.45 to 2.9 rad per interval about changing axes, with quaternions of
+  # either sign and not quite unit, both routes write the same poses.
+  python3 - > "$work/spin.txt" <<'PY'
+import math
+for i in range(7):
+    ang, ax = 0.9 * i * i / 2, (math.sin(i), math.cos(2 * i), 0.5)
+    n = math.sqrt(sum(a * a for a in ax))
+    q = [math.sin(ang / 2) * a / n for a in ax] + [math.cos(ang / 2)]
+    s = (-1 if i % 3 == 1 else 1) * (1 + 3e-7)
+    print(0.5 * i, 2 * math.cos(i), i * 0.7, -1.5 * i, *(s * c for c in q))
+PY
+  expect 0 "$bin" convert "$work/spin.txt" "$work/spin.npy"
+  expect 0 "$bin" resample "$work/spin.txt" "$work/spin_tq.txt" --rate 7
+  expect 0 "$bin" resample "$work/spin.npy" "$work/spin_se3.txt" --rate 7
+  [ "$(grep -vc '^#' "$work/spin_tq.txt")" -eq 22 ] || fail "resample --rate 7 over 3 s: not 22 poses"
+  close "$work/spin_tq.txt" "$work/spin_se3.txt" 1e-9
   expect 0 "$bin" resample "$small" "$work/res2.txt" --rate 4
   [ "$(grep -vc '^#' "$work/res2.txt")" -eq 7 ] || fail "resample --rate 4 over 1.5 s: not 7 poses"
   expect 2 "$bin" resample "$small" "$work/res3.txt"

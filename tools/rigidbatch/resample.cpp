@@ -1,5 +1,7 @@
 // resample: poses at new timestamps on the geodesic between the two poses around each
-// (se3_interpolate: a exp(f log(a^-1 b)), f the stamp's fraction of their interval).
+// (a exp(f log(a^-1 b)), f the stamp's fraction of their interval). Files that hold t + q (TUM,
+// EuRoC) stay 7 planes and go through tq_interpolate; the others are read as 12-plane poses for
+// se3_interpolate. Both compute the same screw geodesic, so the output is the same to rounding.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -8,7 +10,9 @@
 #include <memory>
 
 #include "common.hpp"
+#include "rigidbatch/quat.hpp"
 #include "rigidbatch/se3.hpp"
+#include "rigidbatch/tq.hpp"
 
 namespace rbtool {
 
@@ -36,6 +40,17 @@ std::vector<double> read_times(const std::string& path) {
   return t;
 }
 
+// The quaternions of a tq result as the 12-plane route writes them (pose_to_translation_quat):
+// unit (tq_interpolate keeps |qa|, and the reader leaves q within its tolerance of unit as read)
+// and w >= 0.
+void canonical_quaternions(tr::pose_stream<double>& s) {
+  auto q = s.quaternion();
+  rigidbatch::quat_normalize(q, q);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (q.plane[0][i] < 0)
+      for (std::size_t k = 0; k < 4; ++k) q.plane[k][i] = -q.plane[k][i];
+}
+
 }  // namespace
 
 command add_resample(CLI::App& app) {
@@ -59,7 +74,9 @@ command add_resample(CLI::App& app) {
             if (a->times.empty() && a->rate == 0) throw usage_error("resample: give --times or --rate");
             tr::read_options opt;
             opt.fmt = tr::parse_format(a->in_format);
-            opt.repr = tr::rotation::matrix;
+            const tr::format in_fmt = opt.fmt == tr::format::automatic ? tr::detect_format(a->in) : opt.fmt;
+            const bool tq = in_fmt == tr::format::tum || in_fmt == tr::format::euroc;
+            opt.repr = tq ? tr::rotation::quaternion : tr::rotation::matrix;
             opt.require_increasing = true;
             opt.threads = threads_option();
             const auto src = tr::read_trajectory<double>(a->in, opt);
@@ -82,18 +99,36 @@ command add_resample(CLI::App& app) {
               frac.push_back((s - src.stamps[k]) / (src.stamps[k + 1] - src.stamps[k]));
               stamps.push_back(s);
             }
-            const std::size_t n = k0.size();
-            rigidbatch::pose_batch<double> A(n), B(n);
-            for (std::size_t j = 0; j < 12; ++j)
+            const std::size_t n = k0.size(), planes = src.plane_count();
+            std::array<std::vector<double>, 12> A, B;
+            for (std::size_t j = 0; j < planes; ++j) {
+              A[j].resize(n);
+              B[j].resize(n);
               for (std::size_t i = 0; i < n; ++i) {
-                A(i, j) = src.planes[j][k0[i]];
-                B(i, j) = src.planes[j][k0[i] + 1];
+                A[j][i] = src.planes[j][k0[i]];
+                B[j][i] = src.planes[j][k0[i] + 1];
               }
+            }
             tr::pose_stream<double> out;
-            out.repr = tr::rotation::matrix;
+            out.repr = src.repr;
             out.stamps = stamps;
-            for (auto& p : out.planes) p.resize(n);
-            rigidbatch::se3_interpolate(A, B, frac.data(), out.poses());
+            for (std::size_t j = 0; j < planes; ++j) out.planes[j].resize(n);
+            auto in_view = [n](std::array<std::vector<double>, 12>& x, auto view) {
+              for (std::size_t j = 0; j < view.plane.size(); ++j) view.plane[j] = x[j].data();
+              view.size = n;
+              return view;
+            };
+            if (tq) {
+              const rigidbatch::tq_view<double> va = in_view(A, rigidbatch::tq_view<double>{}),
+                                                vb = in_view(B, rigidbatch::tq_view<double>{}),
+                                                vc = in_view(out.planes, rigidbatch::tq_view<double>{});
+              rigidbatch::tq_interpolate(va, vb, frac.data(), vc);
+              canonical_quaternions(out);
+            } else {
+              const rigidbatch::pose_view<double> va = in_view(A, rigidbatch::pose_view<double>{}),
+                                                  vb = in_view(B, rigidbatch::pose_view<double>{});
+              rigidbatch::se3_interpolate(va, vb, frac.data(), out.poses());
+            }
             tr::write_options wo;
             wo.fmt = tr::parse_format(a->out_format);
             tr::write_trajectory(a->out, out, wo);
