@@ -109,6 +109,43 @@ TEST(TrajectoryMetrics, RpeUsesNonOverlappingFramePairs) {
   EXPECT_THROW(rpe(ref, est, 11, relation::trans), rigidbatch::error);
 }
 
+// On quaternion streams rpe runs on 7 planes (tq_relative, quat_to_rotvec): the errors of the
+// 12-plane route to rounding, over several blocks of pairs, for every relation and two deltas.
+TEST(TrajectoryMetrics, RpeOnQuaternionsIsRpeOnMatrices) {
+  auto ref = walk(10001, 2);
+  auto est = ref;
+  for (std::size_t i = 0; i < est.size(); ++i) {
+    est.planes[9][i] += 1e-3 * std::sin(0.37 * double(i));
+    est.planes[10][i] -= 2e-3 * std::cos(0.11 * double(i));
+  }
+  // A small rotation error on every pose: R <- R Rx(eps_i).
+  for (std::size_t i = 0; i < est.size(); ++i) {
+    const double a = 1e-3 * std::sin(0.05 * double(i)), c = std::cos(a), s = std::sin(a);
+    for (std::size_t r = 0; r < 3; ++r) {
+      double& y = est.planes[3 * r + 1][i];
+      double& z = est.planes[3 * r + 2][i];
+      const double y0 = y, z0 = z;
+      y = c * y0 + s * z0;
+      z = -s * y0 + c * z0;
+    }
+  }
+  const auto rq = to_quaternion(ref), eq = to_quaternion(est);
+  for (relation rel : {relation::trans, relation::angle_rad, relation::angle_deg})
+    for (std::size_t d : {std::size_t(1), std::size_t(3)}) {
+      const auto m = rpe(ref, est, d, rel), q = rpe(rq, eq, d, rel);
+      ASSERT_EQ(m.size(), q.size());
+      double worst = 0, largest = 0;
+      for (std::size_t i = 0; i < m.size(); ++i) {
+        worst = std::max(worst, std::fabs(m[i] - q[i]));
+        largest = std::max(largest, m[i]);
+      }
+      EXPECT_GT(largest, 1e-4) << "the errors are not all zero";
+      // Products of poses with translations up to ~1e3 (the walk): rounding relative to that.
+      EXPECT_LE(worst, 1e-11 * (rel == relation::angle_deg ? 180 / M_PI : 1)) << int(rel) << " delta " << d;
+    }
+  EXPECT_THROW(rpe(ref, eq, 1, relation::trans), rigidbatch::error);
+}
+
 // ---- the real trajectories -------------------------------------------------------------------
 
 struct expected {
@@ -169,6 +206,15 @@ TEST_P(TrajectoryRealData, MatchesEvo) {
   expect_relative(compute_statistics(rpe(r, e, 1, relation::trans)).rmse, x.rpe_trans_rmse, 1e-8, "RPE trans rmse");
   expect_relative(compute_statistics(rpe(r, e, 1, relation::angle_deg)).rmse, x.rpe_angle_deg_rmse, 1e-7,
                   "RPE angle rmse (deg)");
+  // The same from the files read as quaternions (the 7-plane route of rpe).
+  read_options qopt;
+  qopt.repr = rotation::quaternion;
+  const auto rq = select(read_trajectory<double>((dir / x.ref).string(), qopt), a.ref);
+  const auto eq = select(read_trajectory<double>((dir / x.est).string(), qopt), a.est);
+  expect_relative(compute_statistics(rpe(rq, eq, 1, relation::trans)).rmse, x.rpe_trans_rmse, 1e-8,
+                  "RPE trans rmse, quaternions");
+  expect_relative(compute_statistics(rpe(rq, eq, 1, relation::angle_deg)).rmse, x.rpe_angle_deg_rmse, 1e-7,
+                  "RPE angle rmse (deg), quaternions");
 }
 
 }  // namespace

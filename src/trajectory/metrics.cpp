@@ -8,8 +8,10 @@
 #include <string>
 
 #include "rigidbatch/error.hpp"
+#include "rigidbatch/quat.hpp"
 #include "rigidbatch/se3.hpp"
 #include "rigidbatch/so3.hpp"
+#include "rigidbatch/tq.hpp"
 
 namespace rigidbatch::trajectory {
 
@@ -180,30 +182,34 @@ std::vector<double> ape_translation(const pose_stream<double>& ref, const pose_s
   return e;
 }
 
-std::vector<double> rpe(const pose_stream<double>& ref, const pose_stream<double>& est, std::size_t delta,
-                        relation rel) {
-  require_matrix(ref, "rpe", "ref");
-  require_matrix(est, "rpe", "est");
-  require_same_size(ref, est, "rpe");
-  if (delta == 0) throw error("rigidbatch::trajectory::rpe: 'delta' must be at least 1");
-  // Frames 0, d, 2d, ...: pairs (k d, (k + 1) d).
-  const std::size_t frames = ref.size() == 0 ? 0 : (ref.size() - 1) / delta + 1;
-  if (frames < 2)
-    throw error("rigidbatch::trajectory::rpe: " + std::to_string(ref.size()) + " poses give no pair at delta " +
-                std::to_string(delta));
-  const std::size_t m = frames - 1;
-  // In blocks of pairs that stay in L2 (five 12-plane batches of 4 Ki doubles, 2 MB): large
+namespace {
+
+// The RPE loop for 12-plane poses (se3_relative, so3_log of the error's R) or 7-plane t + q
+// (tq_relative, quat_to_rotvec of the error's q): the same pairs, the same errors to rounding.
+template <std::size_t K>
+void rpe_blocks(const pose_stream<double>& ref, const pose_stream<double>& est, std::size_t delta, relation rel,
+                std::vector<double>& e) {
+  constexpr bool tq = K == 7;
+  constexpr std::size_t t0 = tq ? 0 : 9;  // first translation plane
+  using batch = soa_batch<double, K>;
+  const std::size_t m = e.size();
+  // In blocks of pairs that stay in L2 (five batches of 4 Ki poses, at most 2 MB): large
   // streams then cost no page faults for temporaries the size of the stream.
   constexpr std::size_t block = 4096;
-  pose_batch<double> a0(block), a1(block), b0(block), b1(block), err(block);
+  batch a0(block), a1(block), b0(block), b1(block), err(block);
   vec3_batch<double> phi(block);
-  std::vector<double> e(m);
   const double unit = rel == relation::angle_deg ? 180.0 / M_PI : 1.0;
+  auto relative = [](const auto& a, const auto& b, const auto& c) {
+    if constexpr (tq)
+      tq_relative(a, b, c);
+    else
+      se3_relative(a, b, c);
+  };
   for (std::size_t first = 0; first < m; first += block) {
     const std::size_t n = std::min(block, m - first);
     // Frames first, ..., first + n (in units of delta): pairs (i, i + 1) of them.
-    auto gather = [&](const pose_stream<double>& tr, std::size_t offset, pose_batch<double>& to) {
-      for (std::size_t k = 0; k < 12; ++k) {
+    auto gather = [&](const pose_stream<double>& tr, std::size_t offset, batch& to) {
+      for (std::size_t k = 0; k < K; ++k) {
         const double* from = tr.planes[k].data() + (first + offset) * delta;
         double* dst = to.plane(k);
         for (std::size_t i = 0; i < n; ++i) dst[i] = from[i * delta];
@@ -212,18 +218,43 @@ std::vector<double> rpe(const pose_stream<double>& ref, const pose_stream<double
     };
     const auto r0 = gather(ref, 0, a0), r1 = gather(ref, 1, a1), e0 = gather(est, 0, b0), e1 = gather(est, 1, b1);
     auto out = err.view().subview(0, n);
-    se3_relative(r0, r1, a0.view().subview(0, n));  // ref_i^-1 ref_j, in place
-    se3_relative(e0, e1, b0.view().subview(0, n));  // est_i^-1 est_j
-    se3_relative(a0.view().subview(0, n), b0.view().subview(0, n), out);  // (ref_i^-1 ref_j)^-1 (est_i^-1 est_j)
+    relative(r0, r1, a0.view().subview(0, n));  // ref_i^-1 ref_j, in place
+    relative(e0, e1, b0.view().subview(0, n));  // est_i^-1 est_j
+    relative(a0.view().subview(0, n), b0.view().subview(0, n), out);  // (ref_i^-1 ref_j)^-1 (est_i^-1 est_j)
     if (rel == relation::trans) {
       for (std::size_t i = 0; i < n; ++i)
-        e[first + i] = std::sqrt(err(i, 9) * err(i, 9) + err(i, 10) * err(i, 10) + err(i, 11) * err(i, 11));
+        e[first + i] = std::sqrt(err(i, t0) * err(i, t0) + err(i, t0 + 1) * err(i, t0 + 1) +
+                                 err(i, t0 + 2) * err(i, t0 + 2));
       continue;
     }
-    so3_log(components<9>(out, 0), phi.view().subview(0, n));
+    if constexpr (tq)
+      quat_to_rotvec(components<4>(out, 3), phi.view().subview(0, n));
+    else
+      so3_log(components<9>(out, 0), phi.view().subview(0, n));
     for (std::size_t i = 0; i < n; ++i)
       e[first + i] = unit * std::sqrt(phi(i, 0) * phi(i, 0) + phi(i, 1) * phi(i, 1) + phi(i, 2) * phi(i, 2));
   }
+}
+
+}  // namespace
+
+std::vector<double> rpe(const pose_stream<double>& ref, const pose_stream<double>& est, std::size_t delta,
+                        relation rel) {
+  if (ref.repr != est.repr)
+    throw error("rigidbatch::trajectory::rpe: 'ref' and 'est' hold different rotations (quaternions and "
+                "matrices); convert one with to_matrix() or to_quaternion()");
+  require_same_size(ref, est, "rpe");
+  if (delta == 0) throw error("rigidbatch::trajectory::rpe: 'delta' must be at least 1");
+  // Frames 0, d, 2d, ...: pairs (k d, (k + 1) d).
+  const std::size_t frames = ref.size() == 0 ? 0 : (ref.size() - 1) / delta + 1;
+  if (frames < 2)
+    throw error("rigidbatch::trajectory::rpe: " + std::to_string(ref.size()) + " poses give no pair at delta " +
+                std::to_string(delta));
+  std::vector<double> e(frames - 1);
+  if (ref.repr == rotation::quaternion)
+    rpe_blocks<7>(ref, est, delta, rel, e);
+  else
+    rpe_blocks<12>(ref, est, delta, rel, e);
   return e;
 }
 

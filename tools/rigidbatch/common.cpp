@@ -107,15 +107,16 @@ void print_statistics(const std::string& title, const tr::statistics& s, bool js
   for (auto& [name, value] : rows) std::printf("  %-7s %.9g\n", name, value);
 }
 
-tr::pose_stream<double> read_poses(const std::string& path, const std::string& fmt, const std::string& times) {
+tr::pose_stream<double> read_poses(const std::string& path, const std::string& fmt, const std::string& times,
+                                   tr::rotation repr) {
   tr::read_options opt;
   opt.fmt = tr::parse_format(fmt.empty() ? "auto" : fmt);
-  opt.repr = tr::rotation::matrix;
+  opt.repr = repr;
   opt.times_path = times;
   opt.threads = threads_option();
   tr::reader<double> r(path, opt);
   tr::pose_stream<double> all, chunk;
-  all.repr = tr::rotation::matrix;
+  all.repr = repr;
   while (r.next(chunk)) all.append(chunk);
   if (!r.warning().empty()) std::cerr << "rigidbatch: warning: " << r.warning() << "\n";
   return all;

@@ -73,8 +73,10 @@ std::string shortest(double v);
 // std, min, max.
 void print_statistics(const std::string& title, const tr::statistics& s, bool json);
 
-// Reads a whole file as double-precision 12-plane poses, printing the reader's warning (if any).
-tr::pose_stream<double> read_poses(const std::string& path, const std::string& fmt, const std::string& times = "");
+// Reads a whole file as double-precision poses (12 planes, or 7 for repr quaternion), printing
+// the reader's warning (if any).
+tr::pose_stream<double> read_poses(const std::string& path, const std::string& fmt, const std::string& times = "",
+                                   tr::rotation repr = tr::rotation::matrix);
 
 // Subcommands: each adds itself to the app and returns what runs it once the command line is
 // parsed (and --threads, --arch applied). Option values live in what the runner captures.

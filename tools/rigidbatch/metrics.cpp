@@ -37,15 +37,19 @@ struct stage_log {
   }
 };
 
-// Reads both and associates them: by stamp, or by index when either has no stamps (KITTI
-// without a times file).
-std::pair<tr::pose_stream<double>, tr::pose_stream<double>> associated(const pair_args& a, stage_log& log) {
-  auto ref = read_poses(a.ref, a.ref_format, a.ref_times);
-  auto est = read_poses(a.est, a.est_format, a.est_times);
+tr::format format_of(const std::string& path, const std::string& fmt) {
+  return fmt == "auto" ? tr::detect_format(path) : tr::parse_format(fmt);
+}
+
+// Reads both (as repr) and associates them: by stamp, or by index when either has no stamps
+// (KITTI without a times file).
+std::pair<tr::pose_stream<double>, tr::pose_stream<double>> associated(const pair_args& a, stage_log& log,
+                                                                       tr::rotation repr = tr::rotation::matrix) {
+  auto ref = read_poses(a.ref, a.ref_format, a.ref_times, repr);
+  auto est = read_poses(a.est, a.est_format, a.est_times, repr);
   log.mark("parse");
   auto unstamped = [](const std::string& path, const std::string& fmt, const std::string& times) {
-    const tr::format f = fmt == "auto" ? tr::detect_format(path) : tr::parse_format(fmt);
-    return f == tr::format::kitti && times.empty();
+    return format_of(path, fmt) == tr::format::kitti && times.empty();
   };
   const bool by_index = unstamped(a.ref, a.ref_format, a.ref_times) || unstamped(a.est, a.est_format, a.est_times);
   const tr::association p = by_index ? tr::associate_by_index(ref.size(), est.size())
@@ -95,7 +99,14 @@ command add_rpe(CLI::App& app) {
       ->check(CLI::IsMember({"trans", "angle_deg", "angle_rad"}));
   return {cmd, [a] {
             stage_log log(a->timing);
-            auto [ref, est] = associated(*a, log);
+            // Files that hold t + q (TUM, EuRoC) stay quaternions: rpe then runs on 7 planes
+            // (tq_relative), which is faster than converting to 12-plane poses.
+            auto holds_tq = [](const std::string& path, const std::string& fmt) {
+              const tr::format f = format_of(path, fmt);
+              return f == tr::format::tum || f == tr::format::euroc;
+            };
+            const bool tq = holds_tq(a->ref, a->ref_format) && holds_tq(a->est, a->est_format);
+            auto [ref, est] = associated(*a, log, tq ? tr::rotation::quaternion : tr::rotation::matrix);
             const tr::relation rel = a->relation == "trans" ? tr::relation::trans
                                      : a->relation == "angle_deg" ? tr::relation::angle_deg : tr::relation::angle_rad;
             const tr::statistics s = tr::compute_statistics(tr::rpe(ref, est, a->delta, rel));

@@ -9,9 +9,11 @@
 //               reference's: a rotation and translation (se3) or also a scale (sim3).
 //   ape         the translation part of ref_i^-1 est_i, i.e. |p_est,i - p_ref,i| after alignment.
 //   rpe         over the frame pairs (0, d), (d, 2d), ... (evo's default, not all pairs):
-//               E = (ref_i^-1 ref_j)^-1 (est_i^-1 est_j) by se3_relative; the error is |t(E)|
-//               (trans) or the angle of R(E) (angle_rad, angle_deg) from so3_log.
-// Every input is a trajectory in the matrix representation (to_matrix() converts).
+//               E = (ref_i^-1 ref_j)^-1 (est_i^-1 est_j); the error is |t(E)| (trans) or the
+//               angle of E's rotation (angle_rad, angle_deg). On matrix streams by se3_relative
+//               and so3_log; on quaternion streams (both ref and est) by tq_relative and
+//               quat_to_rotvec, the same errors to rounding and faster (7 planes a pose, not 12).
+// Every other input is a trajectory in the matrix representation (to_matrix() converts).
 #include <array>
 #include <cstddef>
 #include <string>
