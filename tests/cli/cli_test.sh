@@ -126,6 +126,11 @@ PY
   expect 0 "$bin" resample "$work/spin.npy" "$work/spin_se3.txt" --rate 7
   [ "$(grep -vc '^#' "$work/spin_tq.txt")" -eq 22 ] || fail "resample --rate 7 over 3 s: not 22 poses"
   close "$work/spin_tq.txt" "$work/spin_se3.txt" 1e-9
+  # relative likewise: tq_relative for TUM, se3_relative for .npy, the same deltas.
+  expect 0 "$bin" relative "$work/spin.txt" "$work/rel_tq.txt" --delta 2
+  expect 0 "$bin" relative "$work/spin.npy" "$work/rel_se3.txt" --delta 2
+  [ "$(grep -vc '^#' "$work/rel_tq.txt")" -eq 5 ] || fail "relative --delta 2 of 7 poses: not 5 deltas"
+  close "$work/rel_tq.txt" "$work/rel_se3.txt" 1e-9
   expect 0 "$bin" resample "$small" "$work/res2.txt" --rate 4
   [ "$(grep -vc '^#' "$work/res2.txt")" -eq 7 ] || fail "resample --rate 4 over 1.5 s: not 7 poses"
   expect 2 "$bin" resample "$small" "$work/res3.txt"

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rigidbatch/dispatch.hpp"
+#include "rigidbatch/quat.hpp"
 
 namespace rbtool {
 
@@ -120,6 +121,19 @@ tr::pose_stream<double> read_poses(const std::string& path, const std::string& f
   while (r.next(chunk)) all.append(chunk);
   if (!r.warning().empty()) std::cerr << "rigidbatch: warning: " << r.warning() << "\n";
   return all;
+}
+
+bool holds_translation_quat(const std::string& path, const std::string& fmt) {
+  const tr::format f = fmt.empty() || fmt == "auto" ? tr::detect_format(path) : tr::parse_format(fmt);
+  return f == tr::format::tum || f == tr::format::euroc;
+}
+
+void canonical_quaternions(tr::pose_stream<double>& s) {
+  auto q = s.quaternion();
+  rigidbatch::quat_normalize(q, q);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (q.plane[0][i] < 0)
+      for (std::size_t k = 0; k < 4; ++k) q.plane[k][i] = -q.plane[k][i];
 }
 
 }  // namespace rbtool

@@ -3,6 +3,7 @@
 
 #include "common.hpp"
 #include "rigidbatch/se3.hpp"
+#include "rigidbatch/tq.hpp"
 
 namespace rbtool {
 
@@ -114,22 +115,37 @@ command add_relative(CLI::App& app) {
   cmd->add_option("--delta,-d", a->delta, "frames between the two poses of a delta (default 1)")
       ->check(CLI::PositiveNumber);
   return {cmd, [a] {
-            // The last d poses of each chunk are kept to pair with the first of the next.
+            // The last d poses of each chunk are kept to pair with the first of the next. TUM
+            // and EuRoC files stay t + q (tq_relative on 7 planes), others 12-plane poses.
+            const tr::rotation repr =
+                holds_translation_quat(a->in, a->in_format) ? tr::rotation::quaternion : tr::rotation::matrix;
             tr::pose_stream<double> carry;
-            carry.repr = tr::rotation::matrix;
+            carry.repr = repr;
             const std::size_t d = a->delta;
-            stream(*a, tr::rotation::matrix, [&](tr::pose_stream<double>& c) {
+            stream(*a, repr, [&](tr::pose_stream<double>& c) {
               tr::pose_stream<double> window = carry;
               window.stamps_ns.clear();
               c.stamps_ns.clear();
               window.append(c);
               const std::size_t n = window.size() > d ? window.size() - d : 0;
               tr::pose_stream<double> out;
-              out.repr = tr::rotation::matrix;
+              out.repr = repr;
               out.stamps.assign(window.stamps.begin() + static_cast<std::ptrdiff_t>(window.size() - n),
                                 window.stamps.end());
-              for (auto& p : out.planes) p.resize(n);
-              if (n) {
+              for (std::size_t k = 0; k < window.plane_count(); ++k) out.planes[k].resize(n);
+              if (n && repr == tr::rotation::quaternion) {
+                const auto t = window.translation();
+                const auto q = window.quaternion();
+                const rigidbatch::tq_view<double> g({t.plane[0], t.plane[1], t.plane[2], q.plane[0], q.plane[1],
+                                                     q.plane[2], q.plane[3]},
+                                                    window.size());
+                const auto ot = out.translation();
+                const auto oq = out.quaternion();
+                const rigidbatch::tq_view<double> o(
+                    {ot.plane[0], ot.plane[1], ot.plane[2], oq.plane[0], oq.plane[1], oq.plane[2], oq.plane[3]}, n);
+                rigidbatch::tq_relative(g.subview(0, n), g.subview(d, n), o);
+                canonical_quaternions(out);
+              } else if (n) {
                 auto g = window.poses();
                 rigidbatch::se3_relative(g.subview(0, n), g.subview(d, n), out.poses());
               }

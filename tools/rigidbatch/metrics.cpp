@@ -101,11 +101,7 @@ command add_rpe(CLI::App& app) {
             stage_log log(a->timing);
             // Files that hold t + q (TUM, EuRoC) stay quaternions: rpe then runs on 7 planes
             // (tq_relative), which is faster than converting to 12-plane poses.
-            auto holds_tq = [](const std::string& path, const std::string& fmt) {
-              const tr::format f = format_of(path, fmt);
-              return f == tr::format::tum || f == tr::format::euroc;
-            };
-            const bool tq = holds_tq(a->ref, a->ref_format) && holds_tq(a->est, a->est_format);
+            const bool tq = holds_translation_quat(a->ref, a->ref_format) && holds_translation_quat(a->est, a->est_format);
             auto [ref, est] = associated(*a, log, tq ? tr::rotation::quaternion : tr::rotation::matrix);
             const tr::relation rel = a->relation == "trans" ? tr::relation::trans
                                      : a->relation == "angle_deg" ? tr::relation::angle_deg : tr::relation::angle_rad;

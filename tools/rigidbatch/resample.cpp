@@ -10,7 +10,6 @@
 #include <memory>
 
 #include "common.hpp"
-#include "rigidbatch/quat.hpp"
 #include "rigidbatch/se3.hpp"
 #include "rigidbatch/tq.hpp"
 
@@ -40,17 +39,6 @@ std::vector<double> read_times(const std::string& path) {
   return t;
 }
 
-// The quaternions of a tq result as the 12-plane route writes them (pose_to_translation_quat):
-// unit (tq_interpolate keeps |qa|, and the reader leaves q within its tolerance of unit as read)
-// and w >= 0.
-void canonical_quaternions(tr::pose_stream<double>& s) {
-  auto q = s.quaternion();
-  rigidbatch::quat_normalize(q, q);
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (q.plane[0][i] < 0)
-      for (std::size_t k = 0; k < 4; ++k) q.plane[k][i] = -q.plane[k][i];
-}
-
 }  // namespace
 
 command add_resample(CLI::App& app) {
@@ -74,8 +62,7 @@ command add_resample(CLI::App& app) {
             if (a->times.empty() && a->rate == 0) throw usage_error("resample: give --times or --rate");
             tr::read_options opt;
             opt.fmt = tr::parse_format(a->in_format);
-            const tr::format in_fmt = opt.fmt == tr::format::automatic ? tr::detect_format(a->in) : opt.fmt;
-            const bool tq = in_fmt == tr::format::tum || in_fmt == tr::format::euroc;
+            const bool tq = holds_translation_quat(a->in, a->in_format);
             opt.repr = tq ? tr::rotation::quaternion : tr::rotation::matrix;
             opt.require_increasing = true;
             opt.threads = threads_option();
