@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rigidbatch/dispatch.hpp"
+#include "rigidbatch/quat.hpp"
 
 namespace rbtool {
 
@@ -107,18 +108,32 @@ void print_statistics(const std::string& title, const tr::statistics& s, bool js
   for (auto& [name, value] : rows) std::printf("  %-7s %.9g\n", name, value);
 }
 
-tr::pose_stream<double> read_poses(const std::string& path, const std::string& fmt, const std::string& times) {
+tr::pose_stream<double> read_poses(const std::string& path, const std::string& fmt, const std::string& times,
+                                   tr::rotation repr) {
   tr::read_options opt;
   opt.fmt = tr::parse_format(fmt.empty() ? "auto" : fmt);
-  opt.repr = tr::rotation::matrix;
+  opt.repr = repr;
   opt.times_path = times;
   opt.threads = threads_option();
   tr::reader<double> r(path, opt);
   tr::pose_stream<double> all, chunk;
-  all.repr = tr::rotation::matrix;
+  all.repr = repr;
   while (r.next(chunk)) all.append(chunk);
   if (!r.warning().empty()) std::cerr << "rigidbatch: warning: " << r.warning() << "\n";
   return all;
+}
+
+bool holds_translation_quat(const std::string& path, const std::string& fmt) {
+  const tr::format f = fmt.empty() || fmt == "auto" ? tr::detect_format(path) : tr::parse_format(fmt);
+  return f == tr::format::tum || f == tr::format::euroc;
+}
+
+void canonical_quaternions(tr::pose_stream<double>& s) {
+  auto q = s.quaternion();
+  rigidbatch::quat_normalize(q, q);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (q.plane[0][i] < 0)
+      for (std::size_t k = 0; k < 4; ++k) q.plane[k][i] = -q.plane[k][i];
 }
 
 }  // namespace rbtool
