@@ -182,7 +182,7 @@ def _max_diff(max_diff, what):
     return m
 
 
-def _stream(x, fmt, times, scalar_first, what):
+def _stream(x, fmt, times, scalar_first, what, quaternion=False):
     if isinstance(x, tuple):
         if len(x) == 3:
             x = Trajectory(x[0], x[1], x[2], scalar_first=scalar_first)
@@ -196,7 +196,7 @@ def _stream(x, fmt, times, scalar_first, what):
         poses = None if x.poses is None else _contiguous(x.poses[:, :3, :], f64)
         return _core.stream(_contiguous(x.timestamps, f64), _contiguous(x.translations, f64),
                             _contiguous(x.quaternions, f64), poses, x.scalar_first)
-    s = _core.load(_path(x, what), fmt, _path(times, what + "_times") if times is not None else "")
+    s = _core.load(_path(x, what), fmt, _path(times, what + "_times") if times is not None else "", quaternion)
     if s.warning:
         warnings.warn(s.warning, stacklevel=3)
     return s
@@ -224,8 +224,13 @@ def rpe(ref, est, delta=1, relation="trans", max_diff=0.01, *, ref_format="auto"
     if isinstance(delta, bool) or not isinstance(delta, (int, np.integer)) or delta < 1:
         raise ValueError(f"rigidbatch.trajectory.rpe: delta must be a positive integer, not {delta!r}")
     m = _max_diff(max_diff, "rpe")
-    r = _stream(ref, ref_format, ref_times, scalar_first, "ref")
-    e = _stream(est, est_format, est_times, scalar_first, "est")
+    # Two files that hold t + q are read in that form, as `rigidbatch rpe` reads them (tq_relative):
+    # the same numbers, bit for bit, and no conversion to matrices.
+    files = not isinstance(ref, (tuple, Trajectory)) and not isinstance(est, (tuple, Trajectory))
+    quaternion = files and all(_core.holds_translation_quat(_path(x, w), f)
+                               for x, w, f in ((ref, "ref", ref_format), (est, "est", est_format)))
+    r = _stream(ref, ref_format, ref_times, scalar_first, "ref", quaternion)
+    e = _stream(est, est_format, est_times, scalar_first, "est", quaternion)
     return _core.rpe(r, e, int(delta), relation, m)
 
 

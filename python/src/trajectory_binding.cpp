@@ -182,20 +182,28 @@ void write(const std::string& path, const std::string& fmt, const std::string& t
   else run(double{});
 }
 
-// A trajectory in the metrics' form: double, matrix representation, and whether it has stamps
-// (a KITTI file without a times file, or arrays given no timestamps, is paired by index).
+// A trajectory in the metrics' form: double, the matrix representation (or t + q, for rpe on two
+// files that hold it, as the command-line tool reads them), and whether it has stamps (a KITTI
+// file without a times file, or arrays given no timestamps, is paired by index).
 struct stream {
   tr::pose_stream<double> poses;
   bool stamped = true;
   std::string warning;
 };
 
-stream load(const std::string& path, const std::string& fmt, const std::string& times) {
-  tr::read_options opt = read_options_of(fmt, times, "quat_wxyz", true);
+// Whether a file holds translation + quaternion poses (TUM, EuRoC): the tool's rpe keeps two such
+// files in that form (tq_relative), and the binding gives the same numbers by doing the same.
+bool holds_translation_quat(const std::string& path, const std::string& fmt) {
+  const tr::format f = fmt.empty() || fmt == "auto" ? tr::detect_format(path) : tr::parse_format(fmt);
+  return f == tr::format::tum || f == tr::format::euroc;
+}
+
+stream load(const std::string& path, const std::string& fmt, const std::string& times, bool quaternion) {
+  tr::read_options opt = read_options_of(fmt, times, "quat_wxyz", !quaternion);
   stream s;
   py::gil_scoped_release release;
   tr::reader<double> r(path, opt);
-  s.poses.repr = tr::rotation::matrix;
+  s.poses.repr = opt.repr;
   tr::pose_stream<double> chunk;
   while (r.next(chunk)) s.poses.append(chunk);
   s.warning = r.warning();
@@ -328,7 +336,8 @@ void bind_trajectory(py::module_& parent) {
       .def("__len__", [](const stream& s) { return s.poses.size(); })
       .def_property_readonly("stamped", [](const stream& s) { return s.stamped; })
       .def_property_readonly("warning", [](const stream& s) { return s.warning; });
-  m.def("load", &load, py::arg("path"), py::arg("format"), py::arg("times"));
+  m.def("load", &load, py::arg("path"), py::arg("format"), py::arg("times"), py::arg("quaternion") = false);
+  m.def("holds_translation_quat", &holds_translation_quat, py::arg("path"), py::arg("format"));
   m.def("stream", &stream_of_arrays, py::arg("timestamps"), py::arg("translations"), py::arg("quaternions"),
         py::arg("poses"), py::arg("scalar_first"));
   m.def("ape", &ape, py::arg("ref"), py::arg("est"), py::arg("align"), py::arg("max_diff"));

@@ -48,7 +48,7 @@ command add_resample(CLI::App& app) {
   };
   auto a = std::make_shared<args>();
   CLI::App* cmd = app.add_subcommand(
-      "resample", "poses at new timestamps by geodesic interpolation (se3_interpolate); stamps outside the "
+      "resample", "poses at new timestamps by geodesic interpolation (tq_interpolate for TUM and EuRoC, se3_interpolate for the others); stamps outside the "
                   "input's time span are dropped");
   cmd->add_option("input", a->in, "the trajectory (stamps must increase)")->required();
   cmd->add_option("output", a->out, "the resampled trajectory")->required();

@@ -20,7 +20,7 @@
 // integer. A quaternion whose squared norm is off 1 by more than quat_tolerance is normalised and
 // counted (read_stats::normalised, and reader::warning()); a zero quaternion is an error.
 // Errors are io_error, naming the file, the line, the field and what was expected:
-//   "traj.txt:17: field 3 (tz): expected a finite number, found 'nan'"
+//   "traj.txt:17: field 4 (tz): expected a finite number, found 'nan'"
 // Numbers are written in the shortest form that reads back to the same value (std::to_chars), so
 // reading what was written gives the same bits. Writers write to a temporary file beside the
 // target and rename it over the target only when everything was written: a failed write leaves
