@@ -191,13 +191,6 @@ struct stream {
   std::string warning;
 };
 
-// Whether a file holds translation + quaternion poses (TUM, EuRoC): the tool's rpe keeps two such
-// files in that form (tq_relative), and the binding gives the same numbers by doing the same.
-bool holds_translation_quat(const std::string& path, const std::string& fmt) {
-  const tr::format f = fmt.empty() || fmt == "auto" ? tr::detect_format(path) : tr::parse_format(fmt);
-  return f == tr::format::tum || f == tr::format::euroc;
-}
-
 stream load(const std::string& path, const std::string& fmt, const std::string& times, bool quaternion) {
   tr::read_options opt = read_options_of(fmt, times, "quat_wxyz", !quaternion);
   stream s;
@@ -337,7 +330,9 @@ void bind_trajectory(py::module_& parent) {
       .def_property_readonly("stamped", [](const stream& s) { return s.stamped; })
       .def_property_readonly("warning", [](const stream& s) { return s.warning; });
   m.def("load", &load, py::arg("path"), py::arg("format"), py::arg("times"), py::arg("quaternion") = false);
-  m.def("holds_translation_quat", &holds_translation_quat, py::arg("path"), py::arg("format"));
+  // The tool's rpe keeps two files that hold t + q in that form (tq_relative); rpe here does the
+  // same, for the same numbers.
+  m.def("holds_translation_quat", &tr::holds_translation_quat, py::arg("path"), py::arg("format"));
   m.def("stream", &stream_of_arrays, py::arg("timestamps"), py::arg("translations"), py::arg("quaternions"),
         py::arg("poses"), py::arg("scalar_first"));
   m.def("ape", &ape, py::arg("ref"), py::arg("est"), py::arg("align"), py::arg("max_diff"));

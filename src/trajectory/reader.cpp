@@ -67,6 +67,11 @@ bool ends_with(const std::string& s, const char* suffix) {
 }
 }  // namespace
 
+bool holds_translation_quat(const std::string& path, const std::string& fmt) {
+  const format f = fmt.empty() || fmt == "auto" ? detect_format(path) : parse_format(fmt);
+  return f == format::tum || f == format::euroc;
+}
+
 format detect_format(const std::string& path) {
   if (ends_with(path, ".npy")) return format::npy;
   if (ends_with(path, ".csv")) return format::euroc;

@@ -123,11 +123,6 @@ tr::pose_stream<double> read_poses(const std::string& path, const std::string& f
   return all;
 }
 
-bool holds_translation_quat(const std::string& path, const std::string& fmt) {
-  const tr::format f = fmt.empty() || fmt == "auto" ? tr::detect_format(path) : tr::parse_format(fmt);
-  return f == tr::format::tum || f == tr::format::euroc;
-}
-
 void canonical_quaternions(tr::pose_stream<double>& s) {
   auto q = s.quaternion();
   rigidbatch::quat_normalize(q, q);

@@ -78,9 +78,7 @@ void print_statistics(const std::string& title, const tr::statistics& s, bool js
 tr::pose_stream<double> read_poses(const std::string& path, const std::string& fmt, const std::string& times = "",
                                    tr::rotation repr = tr::rotation::matrix);
 
-// Holds the file t + q (TUM, EuRoC)? Such streams can stay 7 planes (tq kernels). fmt: a format
-// name or "auto" (from the file).
-bool holds_translation_quat(const std::string& path, const std::string& fmt);
+using rigidbatch::trajectory::holds_translation_quat;
 // The quaternions of a tq result as the 12-plane route writes them (pose_to_translation_quat):
 // unit (products keep |q| of their inputs, and the reader leaves q within its tolerance of unit
 // as read) and w >= 0.

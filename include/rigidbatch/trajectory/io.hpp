@@ -58,6 +58,9 @@ const char* format_name(format f);
 // From the extension (.npy; .csv is EuRoC) and, for text, the field count of the first line that
 // is not blank or a comment (8 TUM, 12 KITTI). Throws io_error when neither tells.
 format detect_format(const std::string& path);
+// Whether a file holds translation + quaternion poses (TUM, EuRoC), which can then stay 7 planes
+// (the tq kernels); fmt: a format name, or "auto" (or empty) to detect it from the file.
+bool holds_translation_quat(const std::string& path, const std::string& fmt);
 
 struct read_options {
   format fmt = format::automatic;
