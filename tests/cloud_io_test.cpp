@@ -184,8 +184,13 @@ TYPED_TEST(CloudIo, PlyWithAlignedCoordinatesRunsOnTheRecords) {
                            " y\nproperty " + type + " z\nproperty " + type + " w\nend_header\n";
   temp_dir dir;
   const std::string in = dir.write("in.ply", head + "abcd" + bytes_of(rec));
-  std::vector<T> want(rec);
-  se3_transform_points(g, rec.data() + 1, want.data() + 1, n, 5);
+  // Out of place, the strided form reads and writes n whole 5-scalar structs from x on, so the
+  // last one reaches one scalar past the records: a copy with that scalar added.
+  std::vector<T> src(rec);
+  src.push_back(T(0));
+  std::vector<T> want(src);
+  se3_transform_points(g, src.data() + 1, want.data() + 1, n, 5);
+  want.pop_back();
   transform_cloud(in, dir.file("out.ply"), pose);
   EXPECT_EQ(slurp(dir.file("out.ply")), head + "abcd" + bytes_of(want));
 }

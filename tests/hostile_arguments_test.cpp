@@ -117,6 +117,19 @@ void check_cloud_strides() {
     EXPECT_EQ(q[i * stride + 2], T(i + 2) + 7) << i;
     for (std::size_t c = 3; c < stride; ++c) EXPECT_EQ(q[i * stride + c], T(i + c)) << i << " " << c;
   }
+  // In place nothing past the last point's z is touched (records whose x is not their first
+  // scalar): the page ends right after it, at strides that take the staged path and the in-layout one.
+  for (const std::size_t s : {std::size_t(4), std::size_t(7)}) {
+    const std::size_t m = 40;
+    T* r = in.last<T>((m - 1) * s + 3);
+    for (std::size_t i = 0; i < m; ++i)
+      for (std::size_t c = 0; c < 3; ++c) r[i * s + c] = T(i + c);
+    se3_transform_points(g, r, r, m, s);
+    for (std::size_t i = 0; i < m; ++i) {
+      EXPECT_EQ(r[i * s + 0], -T(i + 1) + 5) << s << " " << i;
+      EXPECT_EQ(r[i * s + 2], T(i + 2) + 7) << s << " " << i;
+    }
+  }
 }
 TEST(HostileArguments, CloudStridesThatLeaveTheAddressSpaceAreErrors) {
   check_cloud_strides<float>();

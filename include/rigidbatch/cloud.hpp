@@ -5,8 +5,9 @@
 // points on AVX2 and AVX-512, are computed in their own layout (no copies); other strides go
 // through L1-sized SoA tiles. Either way the results are bit-identical to the SoA overloads in
 // rigidbatch/se3.hpp and rigidbatch/so3.hpp, and a NaN or Inf in one point (or in its padding)
-// changes no other point. p and q hold n whole points (n * stride scalars); q may be p (in place)
-// or apart from it (a partial overlap is an error). The scalars after x y z of each point (padding, intensity, colour) are copied from p to
+// changes no other point. q may be p (in place) or apart from it (a partial overlap is an
+// error); out of place, p and q hold n whole points (n * stride scalars from x on), while in place
+// nothing past the last point's z is touched (records whose x is not their first scalar). The scalars after x y z of each point (padding, intensity, colour) are copied from p to
 // q, as PCL's transformPointCloud does: whole points are stored, so large 16-byte clouds stream
 // like packed ones. rigidbatch/eigen.hpp has the 3xN Eigen form.
 #include <cstddef>

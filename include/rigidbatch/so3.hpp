@@ -55,8 +55,8 @@ void so3_apply(const float (&R)[9], const_vec3_view<float> p, vec3_view<float> q
 void so3_apply(const double (&R)[9], const_vec3_view<double> p, vec3_view<double> q);
 // q = R p for a cloud of n points stored as structs of `stride` scalars, x y z first: packed xyz
 // (3; Eigen::Matrix3Xf) or 16-byte points (4; PCL PointXYZ). q may be p (in place) or apart from
-// it; p and q hold n whole points (n * stride scalars), and the scalars after x y z of each point
-// are copied from p to q. Bit-identical to the SoA overload (see rigidbatch/cloud.hpp).
+// it; the scalars after x y z of each point are copied from p to q (out of place, both hold n
+// whole points: n * stride scalars). Bit-identical to the SoA overload (see rigidbatch/cloud.hpp).
 void so3_apply(const float (&R)[9], const float* p, float* q, std::size_t n, std::size_t stride = 3);
 void so3_apply(const double (&R)[9], const double* p, double* q, std::size_t n, std::size_t stride = 3);
 
