@@ -196,12 +196,7 @@ void register_group_ops() {
   // Per-element t in [0, 1], as when resampling a pose stream.
   soa_op<T, 25, 12> interp;
   interp.name = "se3_interpolate";
-  interp.make_input = [=](std::size_t n, std::uint64_t s) {
-    soa_batch<T, 1> t(n);
-    const auto u = random_points<T>(n, s + 9, 0.5);
-    for (std::size_t i = 0; i < n; ++i) t(i, 0) = u(i, 0) + T(0.5);
-    return join(two_poses(n, s), t);
-  };
+  interp.make_input = [=](std::size_t n, std::uint64_t s) { return join(two_poses(n, s), random_fractions<T>(n, s + 9)); };
   interp.rigidbatch = [](const auto& in, auto& out) {
     se3_interpolate(components<12>(in, 0), components<12>(in, 12), in.plane(24), out);
   };

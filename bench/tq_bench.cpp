@@ -134,12 +134,7 @@ void register_tq_ops() {
   // Per-element t in [0, 1], as when resampling a pose stream.
   soa_op<T, 15, 7> interp;
   interp.name = "tq_interpolate";
-  interp.make_input = [=](std::size_t n, std::uint64_t s) {
-    soa_batch<T, 1> t(n);
-    const auto u = random_points<T>(n, s + 9, 0.5);
-    for (std::size_t i = 0; i < n; ++i) t(i, 0) = u(i, 0) + T(0.5);
-    return join(two(n, s), t);
-  };
+  interp.make_input = [=](std::size_t n, std::uint64_t s) { return join(two(n, s), random_fractions<T>(n, s + 9)); };
   interp.rigidbatch = [](const auto& in, auto& out) {
     tq_interpolate(components<7>(in, 0), components<7>(in, 7), in.plane(14), out);
   };

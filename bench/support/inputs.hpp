@@ -72,7 +72,15 @@ soa_batch<T, 3> random_points(std::size_t n, std::uint64_t seed, double scale = 
   return b;
 }
 
-
+// Interpolation parameters t in [0, 1], one per element, as when resampling a pose stream (the
+// first coordinate of random points in [-0.5, 0.5], shifted).
+template <class T>
+soa_batch<T, 1> random_fractions(std::size_t n, std::uint64_t seed) {
+  soa_batch<T, 1> t(n);
+  const auto u = random_points<T>(n, seed, 0.5);
+  for (std::size_t i = 0; i < n; ++i) t(i, 0) = u(i, 0) + T(0.5);
+  return t;
+}
 
 template <class T, std::size_t K>
 Eigen::Matrix<T, 3, 1> vec3_at(const soa_batch<T, K>& b, std::size_t i, std::size_t first = 0) {
